@@ -20,7 +20,7 @@ import numpy as np
 
 from camber.errors import InputError
 
-__all__ = ["Rectangle", "Semicircle", "Parabola", "Tabulated", "SectionGrid"]
+__all__ = ["Rectangle", "Semicircle", "Parabola", "Tabulated", "SectionGrid", "refine_nodal_values"]
 
 
 def _positive(name: str, value: float) -> float:
@@ -245,3 +245,24 @@ class SectionGrid:
         if self.nz % 2 or self.ny % 2 or self.nz < 8 or self.ny < 8:
             return None
         return SectionGrid.build(self.shape, self.nz // 2, self.ny // 2)
+
+
+def refine_nodal_values(values: np.ndarray) -> np.ndarray:
+    """Bilinear interpolation, in the computational coordinates (s, ζ), of nodal values
+    (m_y + 1, m_z + 1) onto the nested grid with twice the cells each way, (2 m_y + 1,
+    2 m_z + 1) (:meth:`SectionGrid.coarsened` is its inverse). Exact for fields bilinear in
+    (s, ζ) on each coarse cell.
+
+    >>> refine_nodal_values(np.array([[0.0, 2.0], [4.0, 6.0]]))
+    array([[0., 1., 2.],
+           [2., 3., 4.],
+           [4., 5., 6.]])
+    """
+    ny, nz = values.shape[0] - 1, values.shape[1] - 1
+    out = np.empty((2 * ny + 1, 2 * nz + 1))
+    out[::2, ::2] = values
+    out[::2, 1::2] = 0.5 * (values[:, 1:] + values[:, :-1])
+    out[1::2, ::2] = 0.5 * (values[1:] + values[:-1])
+    out[1::2, 1::2] = 0.25 * (values[1:, 1:] + values[1:, :-1] + values[:-1, 1:]
+                              + values[:-1, :-1])
+    return out

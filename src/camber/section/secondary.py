@@ -35,7 +35,7 @@ import scipy.sparse.linalg as spla
 
 from camber.errors import ConvergenceError, InputError
 from camber.section.discretisation import _QP, ElementOperators, _shape, effective_viscosity
-from camber.section.geometry import SectionGrid
+from camber.section.geometry import SectionGrid, refine_nodal_values
 from camber.section.pressure import pressure_from_bed_normal_balance
 
 __all__ = ["SecondaryFlow", "solve_secondary", "secondary_dataset", "VORTEX_FRACTION",
@@ -86,19 +86,6 @@ def centre_minus_edge(surface_deflection: np.ndarray) -> float:
     """
     h = np.asarray(surface_deflection)
     return float(h[h.size // 2] - h[0])
-
-
-def _prolong(values: np.ndarray) -> np.ndarray:
-    """Bilinear interpolation (in the computational coordinates) of nodal values
-    (m_y + 1, m_z + 1) on the pressure grid onto the part-1 nodes (2 m_y + 1, 2 m_z + 1)."""
-    ny, nz = values.shape[0] - 1, values.shape[1] - 1
-    out = np.empty((2 * ny + 1, 2 * nz + 1))
-    out[::2, ::2] = values
-    out[::2, 1::2] = 0.5 * (values[:, 1:] + values[:, :-1])
-    out[1::2, ::2] = 0.5 * (values[1:] + values[:-1])
-    out[1::2, 1::2] = 0.25 * (values[1:, 1:] + values[1:, :-1] + values[:-1, 1:]
-                              + values[:-1, :-1])
-    return out
 
 
 def _pressure_node_dofs(grid: SectionGrid) -> np.ndarray:
@@ -325,7 +312,7 @@ def solve_secondary(solution: Any) -> SecondaryFlow:
     # shift π with it: δh = −σ_yy^tot/(ρ g cos θ) and σ_yy^tot ∋ −π,
     # so δh − mean ⇔ π − mean ρ g cos θ
     pi_dof = pi_dof - mean * weight_g
-    pi_nodes = _prolong(pi_dof[_pressure_node_dofs(grid)])
+    pi_nodes = refine_nodal_values(pi_dof[_pressure_node_dofs(grid)])
 
     vv = v.reshape(grid.ny + 1, grid.nz + 1)
     ww = w.reshape(grid.ny + 1, grid.nz + 1)
