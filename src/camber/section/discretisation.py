@@ -13,6 +13,14 @@ shear stress and δ its shear-rate regularisation (0 if it has none). The exact 
     κ = (dη/dγ̇)/γ̇ = (τ' γ̇_δ² − τ γ̇) / (γ̇ γ̇_δ³),   τ' = dτ/dγ̇ at fixed p,
 
 symmetric, and positive definite wherever τ is increasing (see docs/numerics/section.md).
+
+The primal–dual tangent (Chan, Golub & Mulet 1999, for total variation; see
+:mod:`camber.section.primal_dual`) replaces one factor ∇u/γ̇_δ of the κ term by a separate
+direction field w at the Gauss points (|w| <= 1)::
+
+    K^pd_ab = Σ w |J| [ η ∇N_a·∇N_b + κ γ̇_δ (w·∇N_a)(∇u·∇N_b) ] + (wall term),
+
+the exact Jacobian of the (u, w) system after w is eliminated; K^pd = K when w = ∇u/γ̇_δ.
 Quadrature: 2 × 2 Gauss points per element, 2 per wall edge. Everything is vectorised over
 elements; the sparse pattern and the scatter map into CSR storage are built once per grid.
 """
@@ -47,23 +55,26 @@ def _shape(xi: np.ndarray, eta: np.ndarray):
 
 
 def effective_viscosity(law: Any, shear_rate: np.ndarray, pressure: np.ndarray,
-                        with_derivative: bool = True):
+                        with_derivative: bool = True, shear_stress: np.ndarray | None = None):
     """η = τ/γ̇_δ (Pa s) and κ = (dη/dγ̇)/γ̇ (Pa s³) from the law's viscometric functions.
 
     Uses only ``law.viscometric(γ̇, p)``, ``law.viscometric_derivative(γ̇, p)`` and the law's
     ``shear_rate_regularisation`` δ (s⁻¹; absent or None means 0): the solver never asks what
     law it is. Where γ̇_δ = 0 (δ = 0 and no shear), η is the limit dτ/dγ̇ and κ is set to 0 (it
-    multiplies ∇u∇uᵀ = 0 there).
+    multiplies ∇u∇uᵀ = 0 there). ``shear_stress``: τ(γ̇, p) if the caller already has it.
     """
     delta = float(getattr(law, "shear_rate_regularisation", None) or 0.0)
     g = np.asarray(shear_rate, dtype=float)
-    tau = np.asarray(law.viscometric(g, pressure).shear_stress, dtype=float)
-    dtau = np.asarray(law.viscometric_derivative(g, pressure).shear_stress, dtype=float)
-    tau = np.broadcast_to(tau, g.shape)
-    dtau = np.broadcast_to(dtau, g.shape)
+    if shear_stress is None:
+        shear_stress = law.viscometric(g, pressure).shear_stress
+    tau = np.broadcast_to(np.asarray(shear_stress, dtype=float), g.shape)
     g_delta = np.sqrt(g**2 + delta**2)
     positive = g_delta > 0
     safe = np.where(positive, g_delta, 1.0)
+    if not with_derivative and np.all(positive):
+        return tau / safe, None
+    dtau = np.asarray(law.viscometric_derivative(g, pressure).shear_stress, dtype=float)
+    dtau = np.broadcast_to(dtau, g.shape)
     eta = np.where(positive, tau / safe, dtau)
     if not with_derivative:
         return eta, None
@@ -220,13 +231,19 @@ class ElementOperators:
     def assemble(self, law: Any, u_free: np.ndarray, pressure: np.ndarray, forcing: float,
                  wall_pressure: np.ndarray | None = None, wall_friction: float = 0.0,
                  slip_regularisation: float = 1.0, jacobian: bool = True,
-                 picard: bool = False, gradient: tuple | None = None):
+                 picard: bool = False, gradient: tuple | None = None,
+                 direction: tuple | None = None, shear_stress: np.ndarray | None = None):
         """Residual R (N) and, if asked, the Jacobian K (CSR, N m⁻¹ per unit length).
 
         ``pressure`` is p at the Gauss points (Pa, (e, q)); ``forcing`` f = ρ g sin θ (Pa m⁻¹).
         ``picard=True`` gives the Kačanov (secant) matrix instead: κ = 0 and the wall term
         μ_w p/sqrt(u² + u_ε²), symmetric positive definite for any iterate. ``gradient``:
-        (∂u/∂z, ∂u/∂y) at the Gauss points if already computed.
+        (∂u/∂z, ∂u/∂y) at the Gauss points if already computed. ``direction``: the dual
+        field (w_z, w_y) at the Gauss points ((e, q) each, dimensionless); K is then the
+        primal–dual tangent K^pd of the module docstring (not symmetric unless
+        w = ∇u/γ̇_δ). The residual does not depend on it. ``shear_stress``: τ(γ̇, p) at the
+        Gauss points if already computed
+        (:func:`camber.section.pressure.pressure_and_shear_stress`).
 
         The element matrices are K_e,ab = Σ_q w_q |J| ∇N_a·D_q ∇N_b with the 2 × 2 tangent
         D = η 1 + κ ∇u ∇uᵀ, built from elementwise products, one Gauss point at a time (no
@@ -235,7 +252,8 @@ class ElementOperators:
         u = self.full_field(u_free)
         gz, gy = self.gradient(u) if gradient is None else gradient
         rate = np.sqrt(gz**2 + gy**2)
-        eta, kappa = effective_viscosity(law, rate, pressure, with_derivative=jacobian)
+        eta, kappa = effective_viscosity(law, rate, pressure, with_derivative=jacobian,
+                                         shear_stress=shear_stress)
         # (q, e) / (q, a, e) layout: contiguous in e (views when the inputs came from gradient())
         gz, gy = gz.T, gy.T
         weta = (self.weight * eta).T
@@ -249,16 +267,23 @@ class ElementOperators:
         if jacobian:
             ke = np.zeros((4, 4, gz.shape[1]))
             wkappa = None if picard else (self.weight * kappa).T
+            # the vector that multiplies κ (∇u·∇N_b): ∇u (exact), or γ̇_δ w (primal–dual)
+            if wkappa is None or direction is None:
+                vz, vy = gz, gy
+            else:
+                delta = float(getattr(law, "shear_rate_regularisation", None) or 0.0)
+                g_delta = np.sqrt(rate**2 + delta**2).T
+                vz, vy = g_delta * direction[0].T, g_delta * direction[1].T
             for q in range(gz.shape[0]):
                 nz_, ny_ = grad_z[q], grad_y[q]  # (a, e)
                 if wkappa is None:
                     az = weta[q] * nz_
                     ay = weta[q] * ny_
                 else:
-                    # D ∇N_b = η ∇N_b + κ (∇u·∇N_b) ∇u
+                    # D ∇N_b = η ∇N_b + κ (∇u·∇N_b) v, v = ∇u or γ̇_δ w
                     wk = wkappa[q] * (gz[q] * nz_ + gy[q] * ny_)
-                    az = weta[q] * nz_ + gz[q] * wk
-                    ay = weta[q] * ny_ + gy[q] * wk
+                    az = weta[q] * nz_ + vz[q] * wk
+                    ay = weta[q] * ny_ + vy[q] * wk
                 ke += nz_[:, None] * az[None, :]
                 ke += ny_[:, None] * ay[None, :]
             data = np.bincount(self.scatter, weights=ke.reshape(-1),

@@ -23,7 +23,8 @@ import numpy as np
 
 from camber.errors import ConvergenceError
 
-__all__ = ["pressure_from_bed_normal_balance", "bed_normal_direction_squared"]
+__all__ = ["pressure_from_bed_normal_balance", "pressure_and_shear_stress",
+           "bed_normal_direction_squared"]
 
 
 def bed_normal_direction_squared(law: Any, grad_z: np.ndarray, grad_y: np.ndarray) -> np.ndarray:
@@ -51,16 +52,29 @@ def pressure_from_bed_normal_balance(law: Any, grad_z: np.ndarray, grad_y: np.nd
     >>> round(float(p[0]), 10)   # P_lith/(1 − N2) = 120/1.2
     100.0
     """
+    return pressure_and_shear_stress(law, grad_z, grad_y, lithostatic, tolerance,
+                                     max_iterations)[0]
+
+
+def pressure_and_shear_stress(law: Any, grad_z: np.ndarray, grad_y: np.ndarray,
+                              lithostatic: np.ndarray, tolerance: float = 1e-14,
+                              max_iterations: int = 100):
+    """(p, τ): p as :func:`pressure_from_bed_normal_balance`, and the law's viscometric shear
+    stress τ(γ̇, p) (Pa) at that very p when the fixed point evaluated it there (the iteration
+    ended with no change, as whenever N2 ≡ 0), else None. Spares the caller a second
+    ``law.viscometric`` call at the same point."""
     rate = np.sqrt(grad_z**2 + grad_y**2)
     ny2 = bed_normal_direction_squared(law, grad_z, grad_y)
     p = np.array(lithostatic, dtype=float, copy=True)
     scale = float(np.max(np.abs(lithostatic))) if np.size(lithostatic) else 0.0
     for _ in range(max_iterations):
-        n2p = np.asarray(law.viscometric(rate, p).second_normal_stress_difference, dtype=float)
+        visc = law.viscometric(rate, p)
+        n2p = np.asarray(visc.second_normal_stress_difference, dtype=float)
         new = lithostatic + ny2 * n2p
         change = float(np.max(np.abs(new - p))) if new.size else 0.0
+        same = change == 0.0
         p = new
         if change <= tolerance * max(scale, 1e-300):
-            return p
+            return p, (np.asarray(visc.shear_stress, dtype=float) if same else None)
     raise ConvergenceError("bed-normal pressure fixed point", max_iterations, change / scale,
                            tolerance, "is |N2| n_y^2 < 1 for this law?")
