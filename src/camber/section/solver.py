@@ -15,7 +15,9 @@ Algorithm
 2. On each grid, Newton: K δu = −R with the exact Jacobian K (at fixed p; p is re-evaluated from
    u at every iterate, so the iteration is exact Newton whenever N2 ≡ 0 and converges linearly at
    a rate O(N2) otherwise), backtracking line search on |R|, stop at |R|/|F| <= tolerance
-   (F the load vector).
+   (F the load vector). By default (``newton="primal_dual"``) K is the primal–dual tangent
+   (:mod:`camber.section.primal_dual`): Newton on u and the flux direction w together, which
+   removes the stall of the primal Newton at the wall–surface corner.
 3. Linear solver: ``"lu"``: scipy.sparse.linalg.splu with permc_spec="MMD_AT_PLUS_A" (symmetric
    mode, K is symmetric positive definite for an increasing τ); ``"amg"``: conjugate gradients
    preconditioned by pyamg smoothed aggregation, with an inexact-Newton forcing term; ``"auto"``
@@ -35,14 +37,15 @@ import scipy.sparse.linalg as spla
 
 from camber.errors import ConvergenceError, InputError
 from camber.section.discretisation import ElementOperators
-from camber.section.geometry import SectionGrid
-from camber.section.pressure import pressure_from_bed_normal_balance
+from camber.section.geometry import SectionGrid, refine_nodal_values
+from camber.section.pressure import pressure_and_shear_stress, pressure_from_bed_normal_balance
+from camber.section.primal_dual import consistent_direction, direction_update
 
 __all__ = ["SectionProblem", "SolverOptions", "NewtonStep", "solve_section", "solve_on_grid"]
 
 LINEAR_SOLVERS = ("auto", "lu", "amg")
+NEWTON_METHODS = ("primal_dual", "exact")
 _TRIAL_FAILURES = (InputError, ConvergenceError, FloatingPointError)
-PROLONGATION = "linear"
 
 
 @dataclass(frozen=True)
@@ -117,17 +120,23 @@ class SolverOptions:
 
     ``tolerance`` is the relative residual |R|/|F| required on the final grid;
     ``coarse_tolerance`` (or ``tolerance`` if larger) the one on the coarser grids of the
-    sequence, whose solutions only serve as starting guesses. ``"amg"`` (or ``"auto"`` above
+    sequence, whose solutions only serve as starting guesses; None means 1e-2 for the
+    primal–dual Newton and 1e-5 for the exact one (which, from a 1e-2 start, diverged on the
+    benchmark at 512 × 256; the primal–dual one takes the same fine-grid steps from 1e-5,
+    1e-3, 1e-2 and 1e-1 at 400 × 200 and 640 × 320). ``"amg"`` (or ``"auto"`` above
     ``amg_threshold``) uses the direct solver on grids of at most ``direct_below`` unknowns.
     ``chord_reduction``: a chord step (the last LU reused) is accepted only if it cuts |R| by
     this factor; 0 disables chord steps (every step then refactorises the exact Jacobian).
     ``stall_step``: when the residual line search accepts only λ below this (or fails), the
     Newton steps on that grid switch to an energy line search (``_energy_search``; LU path
-    only); 0 never.
+    only); 0 never. ``newton``: ``"primal_dual"`` (default) is Newton on the system in u and
+    the flux direction w (:mod:`camber.section.primal_dual`, Chan, Golub & Mulet 1999), with
+    w eliminated; ``"exact"`` is Newton with the exact Jacobian of the primal residual. Both
+    solve the same discrete equations R(u) = 0 to the same tolerance.
     """
 
     tolerance: float = 1e-10
-    coarse_tolerance: float = 1e-5
+    coarse_tolerance: float | None = None
     max_iterations: int = 80
     linear_solver: str = "auto"
     # LU up to ~10⁶ unknowns: faster than the AMG path there (docs/numerics/section.md §4, §6)
@@ -137,12 +146,18 @@ class SolverOptions:
     stall_step: float = 1 / 8
     sequencing: bool = True
     verbose: bool = True
+    newton: str = "primal_dual"
 
     def __post_init__(self):
         if self.linear_solver not in LINEAR_SOLVERS:
             raise InputError("linear_solver", self.linear_solver, " | ".join(LINEAR_SOLVERS))
+        if self.newton not in NEWTON_METHODS:
+            raise InputError("newton", self.newton, " | ".join(NEWTON_METHODS))
         if not (0 < self.tolerance < 1):
             raise InputError("tolerance", self.tolerance, "0 < tolerance < 1")
+        if self.coarse_tolerance is not None and not (0 < self.coarse_tolerance < 1):
+            raise InputError("coarse_tolerance", self.coarse_tolerance,
+                             "None or 0 < coarse_tolerance < 1")
         if not (0 <= self.chord_reduction < 1):
             raise InputError("chord_reduction", self.chord_reduction, "0 <= chord_reduction < 1")
 
@@ -416,30 +431,39 @@ def solve_on_grid(problem: SectionProblem, grid: SectionGrid, u_start: np.ndarra
     chord_ready = False
     energy_mode = False
     lam_last = 1.0
-    log(f"{level}{grid.nz}×{grid.ny} cells, {grid.unknown_count} unknowns ({kind}): "
-        f"start |R|/|F| = {rel:.2e}")
+    delta = problem.shear_rate_regularisation
+    # the dual variable of the primal–dual Newton method, consistent at the start of a grid
+    w = consistent_direction(*grad, delta) if options.newton == "primal_dual" else None
+    log(f"{level}{grid.nz}×{grid.ny} cells, {grid.unknown_count} unknowns ({kind}, "
+        f"{options.newton.replace('_', '–')} Newton): start |R|/|F| = {rel:.2e}")
     for it in range(1, options.max_iterations + 1):
         if rel <= options.tolerance:
             break
         t0 = time.perf_counter()
         found, kind_step, lin_its = None, "chord", 0
         if chord_ready and options.chord_reduction > 0:
-            trial = _evaluate(problem, ops, u + linear.lu.solve(-r), lith, f, common)
+            du = linear.lu.solve(-r)
+            trial = _evaluate(problem, ops, u + du, lith, f, common)
             lin_its = 1
             if trial is not None and trial[4] <= options.chord_reduction * rnorm:
                 found = (1.0, *trial)
         if found is None:
             kind_step = "newton"
-            _, k = ops.assemble(problem.law, u, p, f, gradient=grad, **common)
+            _, k = ops.assemble(problem.law, u, p, f, gradient=grad, direction=w, **common)
+            if w is not None and kind == "amg":
+                k = 0.5 * (k + k.T)  # CG needs a symmetric matrix: the symmetric part of K^pd
             du, more = linear(k, -r, rel)
             lin_its += more
             if energy_mode:
                 found = _energy_search(problem, ops, u, du, r, lith, f, common)
                 kind_step = "energy"
             else:
+                # primal Newton: the damped steps on a new grid double λ (1/8, 1/4, 1/2, 1), so
+                # trials above 2 λ_previous would only be rejected; primal–dual Newton takes the
+                # full step right after a damped one, so its search starts at 1
+                start = 1.0 if w is not None or lam_last < 1 / 16 else min(1.0, 2 * lam_last)
                 found = _backtrack(problem, ops, u, du, rnorm, lith, f, common,
-                                   min_step=2.0**-10,
-                                   start=min(1.0, 2 * lam_last) if lam_last >= 1 / 16 else 1.0)
+                                   min_step=2.0**-10, start=start)
                 if ((found is None or found[0] < options.stall_step) and options.stall_step > 0
                         and kind == "lu"):
                     # the residual line search stalls (the wall–surface corner on fine grids):
@@ -460,6 +484,8 @@ def solve_on_grid(problem: SectionProblem, grid: SectionGrid, u_start: np.ndarra
         if found is None:
             history.append(rel)
             break
+        if w is not None:  # the dual Newton update from the full direction δu, projected
+            w = direction_update(w, *grad, *ops.gradient(ops.full_field(du)), delta)
         lam, u, p, grad, r, n_new = found
         lam_last = lam
         # a chord step next only after a full step that converged fast, and never after Kačanov
@@ -490,9 +516,10 @@ def solve_on_grid(problem: SectionProblem, grid: SectionGrid, u_start: np.ndarra
 def _evaluate(problem, ops, u_try, lith, f, common):
     """(u, p, ∇u, R, |R|) at a trial state, or None if the law refuses it (e.g. p < 0)."""
     try:
-        p_try, grad = _pressure(problem, ops, u_try, lith)
+        grad = ops.gradient(ops.full_field(u_try))
+        p_try, tau = pressure_and_shear_stress(problem.law, *grad, lith)
         r_try, _ = ops.assemble(problem.law, u_try, p_try, f, jacobian=False, gradient=grad,
-                                **common)
+                                shear_stress=tau, **common)
     except _TRIAL_FAILURES:
         return None
     n_try = _norm(r_try)
@@ -558,14 +585,14 @@ def _backtrack(problem, ops, u, du, rnorm, lith, f, common, min_step, start=1.0)
 
 
 def _prolong(coarse: GridState, fine: SectionGrid) -> np.ndarray:
-    from scipy.interpolate import RegularGridInterpolator
-
+    """The coarse solution bilinearly interpolated (in s, ζ) to the nested finer grid's free
+    nodes."""
     cg = coarse.grid
     u = coarse.operators.full_field(coarse.u_free).reshape(cg.ny + 1, cg.nz + 1)
-    interp = RegularGridInterpolator((cg.s, cg.zeta), u, method=PROLONGATION)
-    ss, zz = np.meshgrid(fine.s, fine.zeta, indexing="ij")
-    uf = interp(np.stack([ss.ravel(), zz.ravel()], axis=1))
-    return uf[~fine.dirichlet.ravel()]
+    if (2 * cg.ny, 2 * cg.nz) != (fine.ny, fine.nz):
+        raise ValueError(f"grid {fine.nz}x{fine.ny} is not the nested refinement of "
+                         f"{cg.nz}x{cg.ny}")
+    return refine_nodal_values(u).ravel()[~fine.dirichlet.ravel()]
 
 
 def grid_hierarchy(grid: SectionGrid, sequencing: bool = True) -> list[SectionGrid]:
@@ -613,8 +640,10 @@ def solve_section(problem: SectionProblem, nz: int, ny: int,
             start = None if state is None else _prolong(state, level)
             level_options = options
             if n < len(levels) - 1:
-                level_options = replace(options, tolerance=max(options.tolerance,
-                                                               options.coarse_tolerance))
+                coarse = options.coarse_tolerance
+                if coarse is None:
+                    coarse = 1e-2 if options.newton == "primal_dual" else 1e-5
+                level_options = replace(options, tolerance=max(options.tolerance, coarse))
             state = solve_on_grid(problem, level, start, level_options, log,
                                   level=f"[{n + 1}/{len(levels)}] ")
             steps.extend(state.steps)
