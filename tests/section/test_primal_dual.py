@@ -116,7 +116,8 @@ def test_direction_update_is_the_newton_step_of_the_flux_equation(name, rng):
     g0 = _flux_equation(ops, law, u, w)
     gp = _flux_equation(ops, law, u + eps * du, w)
     gm = _flux_equation(ops, law, u - eps * du, w)
-    expected = [wc - (g + (a - b) / (2 * eps)) / g_delta for wc, g, a, b in zip(w, g0, gp, gm, strict=True)]
+    expected = [wc - (g + (a - b) / (2 * eps)) / g_delta
+                for wc, g, a, b in zip(w, g0, gp, gm, strict=True)]
     scale = np.maximum(1.0, np.sqrt(expected[0] ** 2 + expected[1] ** 2))
     new = direction_update(w, gz, gy, sz, sy, _delta(law))
     assert 0.1 < np.mean(scale == 1.0) < 0.9  # both cases occur
