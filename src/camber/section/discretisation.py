@@ -85,6 +85,52 @@ def effective_viscosity(law: Any, shear_rate: np.ndarray, pressure: np.ndarray,
     return eta, kappa
 
 
+def _stencil_pattern(grid: SectionGrid, free_index: np.ndarray, nodes_t: np.ndarray):
+    """CSR pattern of the Q1 matrices on the structured grid, and the scatter map.
+
+    Free node (i, j) couples with the free nodes (i + di, j + dj), di, dj ∈ {−1, 0, 1} (all
+    share an element). Slot (di + 1)·3 + (dj + 1) of row r orders its columns, since the free
+    nodes are numbered row by row. The element entry (a, b, e) goes to the slot fixed by the
+    offset between local nodes a and b. Returns (pattern, scatter, keep), ``scatter`` in
+    (a, b, e) order with entries that touch a Dirichlet node sent to one extra bin
+    (``pattern.nnz``), ``keep`` marking the others.
+    """
+    ny, nz = grid.ny, grid.nz
+    free2 = (free_index >= 0).reshape(ny + 1, nz + 1)
+    padded = np.zeros((ny + 3, nz + 3), dtype=bool)
+    padded[1:-1, 1:-1] = free2
+    rows_i, rows_j = np.nonzero(free2)  # row-major: the free numbering
+    present = np.stack([padded[rows_i + 1 + di, rows_j + 1 + dj]
+                        for di in (-1, 0, 1) for dj in (-1, 0, 1)], axis=1)  # (nfree, 9)
+    counts = present.sum(axis=1)
+    indptr = np.zeros(present.shape[0] + 1, dtype=np.int64)
+    np.cumsum(counts, out=indptr[1:])
+    position = np.cumsum(present.ravel()).reshape(present.shape) - 1
+    ncols = nz + 1
+    columns = []
+    for k, (di, dj) in enumerate((di, dj) for di in (-1, 0, 1) for dj in (-1, 0, 1)):
+        take = present[:, k]
+        columns.append((position[take, k],
+                        free_index[(rows_i[take] + di) * ncols + rows_j[take] + dj]))
+    indices = np.empty(int(indptr[-1]), dtype=np.int32)
+    for pos, col in columns:
+        indices[pos] = col
+    pattern = sp.csr_matrix((np.zeros(indices.size), indices, indptr.astype(np.int32)),
+                            shape=(present.shape[0], present.shape[0]))
+    loc = free_index[nodes_t]  # (a, e)
+    # local node offsets (di, dj) in the element: 0 (0, 0), 1 (0, 1), 2 (1, 1), 3 (1, 0)
+    off_i, off_j = np.array([0, 0, 1, 1]), np.array([0, 1, 1, 0])
+    slot = (off_i[None, :] - off_i[:, None] + 1) * 3 + (off_j[None, :] - off_j[:, None] + 1)
+    rows = np.repeat(loc, 4, axis=0)  # (a, b) -> row loc[a], (16, e)
+    cols = np.tile(loc, (4, 1))
+    keep = ((rows >= 0) & (cols >= 0)).ravel()
+    scatter = np.full(keep.size, indices.size, dtype=np.int64)
+    kept_rows = rows.ravel()[keep]
+    kept_slot = np.repeat(slot.ravel(), loc.shape[1])[keep]
+    scatter[keep] = position[kept_rows, kept_slot]
+    return pattern, scatter, keep
+
+
 @dataclass(frozen=True, eq=False)
 class ElementOperators:
     """Precomputed geometry of the Q1 discretisation on one grid.
@@ -149,26 +195,7 @@ class ElementOperators:
         free_index = np.full(grid.node_count, -1, dtype=np.int64)
         free_nodes = np.flatnonzero(free)
         free_index[free_nodes] = np.arange(free_nodes.size)
-        loc = free_index[nodes_t]  # (a, e)
-        rows = np.repeat(loc, 4, axis=0).ravel()  # entry (a, b, e) in C order
-        cols = np.tile(loc, (4, 1)).ravel()
-        keep = (rows >= 0) & (cols >= 0)
-        nfree = free_nodes.size
-        # scatter map: each kept element entry -> position in CSR data
-        keys = rows[keep] * nfree + cols[keep]
-        del rows, cols
-        unique_keys, kept_scatter = np.unique(keys, return_inverse=True)
-        del keys
-        # entries touching a Dirichlet node go to one extra bin, dropped after the bincount
-        scatter = np.full(keep.size, unique_keys.size, dtype=np.int64)
-        scatter[keep] = kept_scatter
-        del kept_scatter
-        pr = unique_keys // nfree
-        pc = (unique_keys % nfree).astype(np.int32)
-        indptr = np.zeros(nfree + 1, dtype=np.int64)
-        np.add.at(indptr, pr + 1, 1)
-        indptr = np.cumsum(indptr).astype(np.int32)
-        pattern = sp.csr_matrix((np.zeros(unique_keys.size), pc, indptr), shape=(nfree, nfree))
+        pattern, scatter, keep = _stencil_pattern(grid, free_index, nodes_t)
         wall = cls._wall_edges(grid, free_index) if grid.coulomb_walls else None
         return cls(grid, nodes_t.T, gz.transpose(2, 0, 1), gy.transpose(2, 0, 1), weight.T, n,
                    np.einsum("qa,ae->qe", n, yn).T, np.einsum("qa,ae->qe", n, zn).T,

@@ -120,13 +120,17 @@ class SolverOptions:
 
     ``tolerance`` is the relative residual |R|/|F| required on the final grid;
     ``coarse_tolerance`` (or ``tolerance`` if larger) the one on the coarser grids of the
-    sequence, whose solutions only serve as starting guesses; None means 1e-2 for the
-    primal–dual Newton and 1e-5 for the exact one (which, from a 1e-2 start, diverged on the
-    benchmark at 512 × 256; the primal–dual one takes the same fine-grid steps from 1e-5,
-    1e-3, 1e-2 and 1e-1 at 400 × 200 and 640 × 320). ``"amg"`` (or ``"auto"`` above
+    sequence, whose solutions only serve as starting guesses; None means 1e-1 for the
+    primal–dual Newton and 1e-5 for the exact one (which, from coarse grids solved to 1e-2,
+    diverged on the benchmark at 512 × 256). On the benchmark at 640 × 320 the primal–dual
+    Newton takes 8 fine-grid steps from coarse grids solved to 1e-5, 1e-2 or 1e-1, and 12
+    from 0.3; 1e-1 saves 8 coarse-grid factorisations against 1e-2. ``"amg"`` (or ``"auto"`` above
     ``amg_threshold``) uses the direct solver on grids of at most ``direct_below`` unknowns.
     ``chord_reduction``: a chord step (the last LU reused) is accepted only if it cuts |R| by
-    this factor; 0 disables chord steps (every step then refactorises the exact Jacobian).
+    this factor; 0 disables chord steps (every step then refactorises the Jacobian).
+    ``chord_steps``: a chord step is tried next only if, at the reduction of the step just
+    taken, at most this many steps would reach the tolerance (otherwise a fresh factorisation
+    is cheaper: a chord step costs ≈ 0.15 of a Newton step on the benchmark).
     ``stall_step``: when the residual line search accepts only λ below this (or fails), the
     Newton steps on that grid switch to an energy line search (``_energy_search``; LU path
     only); 0 never. ``newton``: ``"primal_dual"`` (default) is Newton on the system in u and
@@ -142,7 +146,8 @@ class SolverOptions:
     # LU up to ~10⁶ unknowns: faster than the AMG path there (docs/numerics/section.md §4, §6)
     amg_threshold: int = 1_200_000
     direct_below: int = 50_000
-    chord_reduction: float = 0.1
+    chord_reduction: float = 0.5
+    chord_steps: int = 8
     stall_step: float = 1 / 8
     sequencing: bool = True
     verbose: bool = True
@@ -488,9 +493,13 @@ def solve_on_grid(problem: SectionProblem, grid: SectionGrid, u_start: np.ndarra
             w = direction_update(w, *grad, *ops.gradient(ops.full_field(du)), delta)
         lam, u, p, grad, r, n_new = found
         lam_last = lam
-        # a chord step next only after a full step that converged fast, and never after Kačanov
+        # a chord step next only after a full step that converged fast enough to reach the
+        # tolerance in at most chord_steps more at that rate, and never after Kačanov
+        rate = n_new / rnorm if rnorm > 0 else 0.0
         chord_ready = (kind == "lu" and kind_step != "picard" and lam == 1.0
-                       and n_new <= options.chord_reduction * rnorm)
+                       and rate <= options.chord_reduction
+                       and (rate == 0.0 or np.log(options.tolerance * fnorm / max(n_new, 1e-300))
+                            >= options.chord_steps * np.log(rate)))
         rnorm = n_new
         rel = rnorm / fnorm
         history.append(rel)
@@ -642,7 +651,7 @@ def solve_section(problem: SectionProblem, nz: int, ny: int,
             if n < len(levels) - 1:
                 coarse = options.coarse_tolerance
                 if coarse is None:
-                    coarse = 1e-2 if options.newton == "primal_dual" else 1e-5
+                    coarse = 1e-1 if options.newton == "primal_dual" else 1e-5
                 level_options = replace(options, tolerance=max(options.tolerance, coarse))
             state = solve_on_grid(problem, level, start, level_options, log,
                                   level=f"[{n + 1}/{len(levels)}] ")
