@@ -62,6 +62,7 @@ def test_writes_dataset_and_figure(tmp_path):
     (("viscosity = \"1 Pa s\"\n", ""), "rheology.viscosity"),
     (("slope = \"25 deg\"", "slope = \"95 deg\""), "slope"),
     (("ny = 12", "ny = 1"), "grid.ny"),
+    (("ny = 12", "ny = 12\n[solver]\nnewton = \"secant\""), "solver.newton"),
 ])
 def test_bad_field_is_named_exit_2_no_output(tmp_path, capsys, edit, field):
     cfg = _write(tmp_path, CONFIG.replace(*edit))
@@ -102,3 +103,16 @@ def test_non_convergence_exits_3_with_diagnostics_and_no_output(tmp_path, capsys
     err = capsys.readouterr().err
     assert "did not converge" in err and "grid" in err and "largest residual at" in err
     assert not out.exists()
+
+
+@pytest.mark.parametrize("method", ["primal_dual", "exact"])
+def test_solver_newton_key_selects_the_method(tmp_path, method):
+    """``[solver] newton`` reaches the solver (both methods meet the tolerance; the Dataset
+    records the method)."""
+    cfg = _write(tmp_path, CONFIG + f'[solver]\nnewton = "{method}"\n')
+    out = tmp_path / "s.nc"
+    assert main(["section", str(cfg), "--out", str(out), "--quiet"]) == 0
+    ds = xr.open_dataset(out, engine="h5netcdf")
+    assert ds.attrs["newton_method"] == method
+    assert ds.attrs["final_relative_residual"] <= 1e-10
+    ds.close()

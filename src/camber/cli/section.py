@@ -38,7 +38,7 @@ def section(
     from camber.io.atomic import write_file_atomic
     from camber.io.netcdf import check_writable, write_dataset
     from camber.section.config import load_config
-    from camber.section.solver import SolverOptions, solve_section
+    from camber.section.solver import solve_section
 
     cfg = load_config(config)
     with_secondary = secondary or cfg.secondary.enabled
@@ -49,10 +49,8 @@ def section(
         check_writable(plot, force, "--plot")
         if plot.resolve() == out.resolve():
             raise InputError("--plot", str(plot), "a file different from --out")
-    options = SolverOptions(tolerance=cfg.solver.tolerance,
-                            linear_solver=cfg.solver.linear_solver,
-                            max_iterations=cfg.solver.max_iterations, verbose=not quiet)
-    solution = solve_section(cfg.problem(), cfg.grid.nz, cfg.grid.ny, options)
+    solution = solve_section(cfg.problem(), cfg.grid.nz, cfg.grid.ny,
+                             cfg.solver.options(verbose=not quiet))
     if with_secondary:
         from camber.section.secondary import secondary_dataset, solve_secondary
 

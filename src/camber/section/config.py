@@ -111,9 +111,20 @@ class Grid(_Strict):
 
 
 class Solver(_Strict):
+    """``[solver]``: the controls of :class:`camber.section.solver.SolverOptions`."""
+
     tolerance: float = 1e-10
     linear_solver: Literal["auto", "lu", "amg"] = "auto"
     max_iterations: int = 80
+    newton: Literal["primal_dual", "exact"] = "primal_dual"
+
+    def options(self, verbose: bool = True):
+        """The :class:`~camber.section.solver.SolverOptions` of this section."""
+        from camber.section.solver import SolverOptions
+
+        return SolverOptions(tolerance=self.tolerance, linear_solver=self.linear_solver,
+                             max_iterations=self.max_iterations, newton=self.newton,
+                             verbose=verbose)
 
     @field_validator("max_iterations")
     @classmethod

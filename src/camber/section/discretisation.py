@@ -121,14 +121,15 @@ def _stencil_pattern(grid: SectionGrid, free_index: np.ndarray, nodes_t: np.ndar
     # local node offsets (di, dj) in the element: 0 (0, 0), 1 (0, 1), 2 (1, 1), 3 (1, 0)
     off_i, off_j = np.array([0, 0, 1, 1]), np.array([0, 1, 1, 0])
     slot = (off_i[None, :] - off_i[:, None] + 1) * 3 + (off_j[None, :] - off_j[:, None] + 1)
-    rows = np.repeat(loc, 4, axis=0)  # (a, b) -> row loc[a], (16, e)
-    cols = np.tile(loc, (4, 1))
-    keep = ((rows >= 0) & (cols >= 0)).ravel()
-    scatter = np.full(keep.size, indices.size, dtype=np.int64)
-    kept_rows = rows.ravel()[keep]
-    kept_slot = np.repeat(slot.ravel(), loc.shape[1])[keep]
-    scatter[keep] = position[kept_rows, kept_slot]
-    return pattern, scatter, keep
+    free_e = loc >= 0
+    safe = np.where(free_e, loc, 0)
+    scatter = np.empty((4, 4, loc.shape[1]), dtype=np.int64)
+    keep = np.empty((4, 4, loc.shape[1]), dtype=bool)
+    for a in range(4):
+        for b in range(4):
+            np.logical_and(free_e[a], free_e[b], out=keep[a, b])
+            scatter[a, b] = np.where(keep[a, b], position[safe[a], slot[a, b]], indices.size)
+    return pattern, scatter.reshape(-1), keep.reshape(-1)
 
 
 @dataclass(frozen=True, eq=False)

@@ -176,6 +176,7 @@ class SectionSolution:
                 "newton_steps": self.iterations,
                 "final_relative_residual": self.residual,
                 "tolerance": self.options.tolerance,
+                "newton_method": self.options.newton,
                 "discretisation": "Galerkin Q1 finite elements, mapped structured grid, "
                                   "2x2 Gauss; docs/numerics/section.md",
                 "wall_slip_regularisation_m_s": (self.problem.slip_regularisation

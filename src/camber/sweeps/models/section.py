@@ -40,12 +40,11 @@ def _scalar(value, units: str, long_name: str) -> tuple:
 
 def solve(config) -> xr.Dataset:
     """Solve one cross-section (quietly) and return its scalar results."""
-    from camber.section.solver import SolverOptions, solve_section
+    from camber.section.solver import solve_section
 
     problem = config.problem()
-    options = SolverOptions(tolerance=config.solver.tolerance,
-                            linear_solver=config.solver.linear_solver, verbose=False)
-    solution = solve_section(problem, config.grid.nz, config.grid.ny, options)
+    solution = solve_section(problem, config.grid.nz, config.grid.ny,
+                             config.solver.options(verbose=False))
     cell_area = solution.operators.weight.sum(axis=1).reshape(solution.grid.ny,
                                                               solution.grid.nz)
     static = float(np.sum(cell_area[solution.static_mask()]) / np.sum(cell_area))
