@@ -1,16 +1,15 @@
 """Benchmarks of the cross-section solver (issue 7): ``python benchmarks/run.py section``.
 
 Problem (the issue's reference): μ(I) down-slope flow, rectangle h = 10 mm, W = 100 mm, no-slip
-bed and walls, θ = 25°, JFP glass beads, δ = 1e-3 s⁻¹, relative residual 1e-10.
+bed and walls, θ = 25°, JFP glass beads, δ = 1e-3 s⁻¹, relative residual 1e-10. The solver runs
+with its defaults (primal–dual Newton, docs/numerics/section.md §4).
 
 1. Newton cost: total solve time / time of one sparse LU (splu, MMD_AT_PLUS_A) of the final
    Jacobian, at 8·10⁴ unknowns and above (target ≤ 10, not growing with N).
-2. AMG path: solve time against N (fitted exponent, target ≤ 1.15), the AMG hierarchy's storage
-   against the LU factors' (target ≤ 1/4) and the process peak RSS (target < 3 GB), one fresh
-   process per size. At 10⁶ unknowns (1440 × 720) the full solve is out of reach (the corner
-   stall, docs/numerics/section.md §4), so storage and peak RSS there are measured for the
-   linear solve of one Newton step (``--amg-memory-one``) and the LU fill directly
-   (``--lu-one``: the fill of splu without pivoting depends only on the sparsity pattern).
+2. AMG path: full nonlinear solve time against N from 8·10⁴ to 10⁶ unknowns (fitted exponent,
+   target ≤ 1.15), the AMG hierarchy's storage against the LU factors' (target ≤ 1/4; the LU
+   fill measured directly by ``--lu-one``: the fill of splu without pivoting depends only on
+   the sparsity pattern) and the process peak RSS (target < 3 GB), one fresh process per size.
 3. FiPy peer (bench-only extra): Picard sweeps of a FiPy DiffusionTerm whose face viscosity comes
    from FiPy's native ``u.faceGrad`` (updated every sweep), until the estimated true error is
    below 1e-6 max u, or a time cap (the FiPy time is then a lower bound). The face viscosity
@@ -18,10 +17,10 @@ bed and walls, θ = 25°, JFP glass beads, δ = 1e-3 s⁻¹, relative residual 1
    exist: camber's scheme is Q1 finite elements, not a face-flux finite-volume scheme.
 
 Environment: CAMBER_BENCH_SECTION_SIZES="400x200,512x256", CAMBER_BENCH_AMG_SIZES,
-CAMBER_BENCH_LU_SIZES, CAMBER_BENCH_MEMORY_SIZES and CAMBER_BENCH_FIPY_SIZES override the grids
-(nz x ny cells); CAMBER_BENCH_FIPY_SECONDS the FiPy cap, CAMBER_BENCH_AMG_SECONDS the cap per
-AMG process (default 1200 s). ``python benchmarks/bench_section.py --amg-one|--lu-one|
---amg-memory-one NZ NY`` runs one measurement.
+CAMBER_BENCH_LU_SIZES and CAMBER_BENCH_FIPY_SIZES override the grids (nz x ny cells);
+CAMBER_BENCH_FIPY_SECONDS the FiPy cap, CAMBER_BENCH_AMG_SECONDS the cap per AMG process
+(default 1200 s). ``python benchmarks/bench_section.py --amg-one|--lu-one NZ NY`` runs one
+measurement.
 """
 
 from __future__ import annotations
@@ -143,64 +142,6 @@ def amg_one(nz, ny):
                       "peak_rss": peak, "vm_hwm": hwm}))
 
 
-def amg_memory_one(nz, ny, base=(400, 200)):
-    """Storage and peak RSS of the AMG path's linear solve at nz × ny *without* the nonlinear
-    solve: the converged ``base`` solution (LU path) interpolated bilinearly in (s, ζ) to the
-    grid, its exact Jacobian assembled, the SA hierarchy built and one CG solve to the first
-    Newton step's forcing term (0.1). Used where the full AMG solve is out of reach (the
-    corner stall, docs/numerics/section.md); prints one JSON line."""
-    import json
-
-    import pyamg
-    from scipy.interpolate import RegularGridInterpolator
-
-    from camber.section.discretisation import ElementOperators
-    from camber.section.geometry import SectionGrid
-    from camber.section.solver import _lithostatic, _pressure
-
-    problem = reference_problem()
-    coarse = solve_section(problem, *base, SolverOptions(verbose=False, linear_solver="lu"))
-    cg_, grid = coarse.grid, SectionGrid.build(problem.shape, nz, ny)
-    interp = RegularGridInterpolator((cg_.s, cg_.zeta), coarse.velocity)
-    ss, zz = np.meshgrid(grid.s, grid.zeta, indexing="ij")
-    u = interp(np.stack([ss.ravel(), zz.ravel()], axis=1))[~grid.dirichlet.ravel()]
-    del coarse, interp, ss, zz
-    t0 = time.perf_counter()
-    ops = ElementOperators.build(grid)
-    lith = _lithostatic(problem, ops)
-    p, grad = _pressure(problem, ops, u, lith)
-    r, k = ops.assemble(problem.law, u, p, problem.forcing, gradient=grad)
-    t1 = time.perf_counter()
-    ml = pyamg.smoothed_aggregation_solver(k, symmetry="hermitian", max_coarse=500)
-    t2 = time.perf_counter()
-    its = [0]
-    x, info = spla.cg(k, -r, rtol=0.1, atol=0.0, maxiter=500, M=ml.aspreconditioner(cycle="V"),
-                      callback=lambda _: its.__setitem__(0, its[0] + 1))
-    t3 = time.perf_counter()
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
-    print(json.dumps({"N": grid.unknown_count, "assembly_s": t1 - t0, "setup_s": t2 - t1,
-                      "cg_s": t3 - t2, "cg_its": its[0], "cg_converged": info == 0,
-                      "amg_bytes": _hierarchy_bytes(ml), "k_bytes": _matrix_bytes(k),
-                      "peak_rss": peak, "vm_hwm": _vm_hwm()}))
-
-
-def amg_memory(sizes):
-    print("AMG linear solve of one Newton step (400x200 solution interpolated; not a full "
-          "nonlinear solve), fresh process, with the LU fill of the same pattern")
-    print(f"{'grid':>11} {'N':>9} {'setup s':>8} {'CG its':>7} {'CG s':>6} {'AMG MB':>8} "
-          f"{'LU MB':>8} {'ratio':>6} {'peak RSS MB':>12}")
-    for nz, ny in sizes:
-        r = _subprocess("--amg-memory-one", nz, ny)
-        lu = _subprocess("--lu-one", nz, ny)
-        if "error" in r or "error" in lu:
-            print(f"{nz:>6}x{ny:<4} failed: {r.get('error') or lu.get('error')}")
-            continue
-        ours, theirs = r["amg_bytes"] / 1e6, lu["lu_bytes"] / 1e6
-        print(f"{nz:>6}x{ny:<4} {r['N']:>9} {r['setup_s']:>8.1f} {r['cg_its']:>7} "
-              f"{r['cg_s']:>6.1f} {ours:>8.1f} {theirs:>8.1f} {ours / theirs:>6.3f} "
-              f"{r['peak_rss'] / 1e6:>12.0f}   (targets: ratio <= 0.25, peak < 3000 MB)")
-
-
 def lu_one(nz, ny):
     """nnz(L) + nnz(U) and the factor storage of splu(MMD_AT_PLUS_A, no pivoting) of a Jacobian
     on the nz × ny grid; prints one JSON line. With diag_pivot_thresh = 0 the fill depends only
@@ -262,6 +203,7 @@ def amg_scaling(sizes, lu_sizes):
         else:
             lu_mb, mark, extrapolated = 12 * np.exp(a) * r["N"] ** b / 1e6, "*", True
         ours = r["amg_bytes"] / 1e6  # includes K (level 0)
+        r["storage_ratio"] = ours / lu_mb
         rows.append(r)
         print("   ", r)
         print(f"{nz:>6}x{ny:<4} {r['N']:>9} {r['wall']:>8.1f} {r['cpu']:>8.1f} {r['steps']:>6} "
@@ -277,6 +219,10 @@ def amg_scaling(sizes, lu_sizes):
             slope = np.polyfit(np.log(ns), np.log([r[key] for r in rows]), 1)[0]
             print(f"fitted exponent ({key} time): time ∝ N^{slope:.2f} over N = {ns[0]}..{ns[-1]}"
                   f" (target <= 1.15)")
+    if rows:
+        big = rows[-1]
+        print(f"at N = {big['N']}: AMG storage / LU = {big['storage_ratio']:.3f} (target <= 0.25),"
+              f" peak RSS {big['peak_rss'] / 1e6:.0f} MB (target < 3000 MB)")
     return rows
 
 
@@ -347,11 +293,10 @@ def fipy_peer(sizes, max_seconds):
 
 
 def main():
-    newton_cost(_sizes("CAMBER_BENCH_SECTION_SIZES", [(400, 200), (512, 256), (640, 320)]))
-    amg_scaling(_sizes("CAMBER_BENCH_AMG_SIZES", [(400, 200), (512, 256), (640, 320)]),
-                _sizes("CAMBER_BENCH_LU_SIZES", [(400, 200), (640, 320), (960, 480),
-                                                (1440, 720)]))
-    amg_memory(_sizes("CAMBER_BENCH_MEMORY_SIZES", [(1440, 720)]))
+    newton_cost(_sizes("CAMBER_BENCH_SECTION_SIZES", [(400, 200), (512, 256), (640, 320),
+                                                      (800, 400)]))
+    every = [(400, 200), (640, 320), (960, 480), (1440, 720)]
+    amg_scaling(_sizes("CAMBER_BENCH_AMG_SIZES", every), _sizes("CAMBER_BENCH_LU_SIZES", every))
     fipy_peer(_sizes("CAMBER_BENCH_FIPY_SIZES", [(200, 100), (400, 200)]),
               float(os.environ.get("CAMBER_BENCH_FIPY_SECONDS", "300")))
 
@@ -359,7 +304,7 @@ def main():
 if __name__ == "__main__":
     import sys
 
-    one = {"--amg-one": amg_one, "--lu-one": lu_one, "--amg-memory-one": amg_memory_one}
+    one = {"--amg-one": amg_one, "--lu-one": lu_one}
     if len(sys.argv) == 4 and sys.argv[1] in one:
         one[sys.argv[1]](int(sys.argv[2]), int(sys.argv[3]))
     else:
