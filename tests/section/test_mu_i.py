@@ -104,10 +104,24 @@ def test_regularisation_study():
     assert dq[-1] < 1e-3
 
 
+def test_semicircle_arc_columns_converge_and_flux_is_second_order():
+    """μ(I) in the semicircle with arc-spaced columns (the default): the primal–dual Newton
+    reaches 1e-10 on 64 × 32 … 256 × 128, where the exact Newton stalls from 128 × 64 on
+    (docs/numerics/section.md §4, known limitations), and the flux converges at the declared
+    order 2 (Richardson: successive differences 9.0e-9, 2.2e-9 m³/s, measured order 2.05)."""
+    problem = SectionProblem(Semicircle(0.01), mu_i_law(), SLOPE, RHO)
+    fluxes = []
+    for n in (32, 64, 128):
+        sol = solve_section(problem, 2 * n, n, QUIET)
+        assert sol.residual <= 1e-10
+        fluxes.append(sol.flux)
+    assert abs(observed_order([1, 2], np.abs(np.diff(fluxes))) - 2) < 0.2
+
+
 @pytest.mark.slow
 def test_semicircle_uniform_columns_converge_on_fine_grid():
     """μ(I) in the semicircle at 128 × 64 reaches 1e-10 with uniform columns (with arc-spaced
-    columns Newton stalls near |R|/|F| ~ 0.1 on the edge slivers: docs §4)."""
+    columns the exact Newton stalls near |R|/|F| ~ 0.1 on the edge slivers: docs §4)."""
     problem = SectionProblem(Semicircle(0.01, column_spacing="uniform"), mu_i_law(), SLOPE, RHO)
     sol = solve_section(problem, 128, 64, QUIET)
     assert sol.residual <= 1e-10

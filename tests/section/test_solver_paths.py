@@ -96,3 +96,22 @@ def test_chord_steps_and_amg_path_reach_the_same_solution():
     assert any(s.kind == "chord" for s in default.newton_steps)
     assert not any(s.kind == "chord" for s in plain.newton_steps)
     assert all(s.linear_iterations >= 1 for s in amg.newton_steps)
+
+
+def test_a_start_the_law_refuses_is_a_convergence_error():
+    """A starting state the law cannot evaluate (here N2 = −0.02 − 0.3 I, whose bed-normal
+    pressure fixed point has no admissible solution for a wildly sheared start) ends the solve
+    with ConvergenceError naming the grid, not with the law's InputError (which the CLI would
+    report as bad input, exit 2)."""
+    import pytest
+
+    from camber.errors import ConvergenceError
+    from camber.rheology import LinearInI
+    from camber.section.solver import solve_on_grid
+
+    law = mu_i_law(n1=LinearInI(-0.05, -0.2), n2=LinearInI(-0.02, -0.3))
+    problem = SectionProblem(Rectangle(0.05, 0.01), law, SLOPE, RHO)
+    grid = SectionGrid.build(problem.shape, 16, 8)
+    wild = 1e3 * np.random.default_rng(1).standard_normal(grid.unknown_count)
+    with pytest.raises(ConvergenceError, match="16x8: the law refuses the starting state"):
+        solve_on_grid(problem, grid, wild, SolverOptions(verbose=False))

@@ -427,9 +427,16 @@ def solve_on_grid(problem: SectionProblem, grid: SectionGrid, u_start: np.ndarra
         u = _reference_start(problem, ops, lith, f, common, linear)
     else:
         u = np.array(u_start, dtype=float)
-    p, grad = _pressure(problem, ops, u, lith)
-    r, _ = ops.assemble(problem.law, u, p, f, gradient=grad, jacobian=False, **common)
-    rnorm = _norm(r)
+    first = _evaluate(problem, ops, u, lith, f, common)
+    if first is None:
+        origin = "the reference linear guess" if u_start is None else \
+            "the coarser grid's solution, interpolated"
+        raise ConvergenceError(
+            "section Newton", 0, np.inf, options.tolerance,
+            f"grid {grid.nz}x{grid.ny}: the law refuses the starting state ({origin}), e.g. a "
+            "negative pressure or a non-finite inertial number; a smaller coarse_tolerance "
+            "or a larger regularisation delta may help")
+    u, p, grad, r, rnorm = first
     rel = rnorm / fnorm
     steps: list = []
     history = [rel]
