@@ -71,12 +71,17 @@ def test_consistent_direction_gives_the_exact_jacobian(name, shape, rng):
     assert abs(k_pd - k).max() <= 1e-12 * abs(k).max()
 
 
-@pytest.mark.parametrize("name", list(LAWS))
+# the laws whose κ is not identically 0 (for the Newtonian and second-order fluids without a
+# regularisation, κ ≡ 0 and K^pd = K whatever w: the consistency test covers them)
+GRANULAR = [name for name in LAWS if name not in ("newtonian", "second_order_fluid")]
+
+
+@pytest.mark.parametrize("name", GRANULAR)
 @pytest.mark.parametrize("shape", list(SHAPES.values()), ids=list(SHAPES))
 def test_tangent_is_the_newton_matrix_of_the_extended_system(name, shape, rng):
     """K^pd v = ∂R/∂u v − ∂R/∂w [(∂G/∂u v)/γ̇_δ] (the Schur complement after eliminating w,
     ∂G/∂w = γ̇_δ 1), each derivative by central differences, to 1e-7 relative, at a dual
-    field w that is not ∇u/γ̇_δ."""
+    field w that is not ∇u/γ̇_δ (there K^pd differs from K by far more than the tolerance)."""
     law = LAWS[name]
     ops, problem, u, p, _ = _state(shape, law, rng)
     f = problem.forcing
@@ -99,6 +104,26 @@ def test_tangent_is_the_newton_matrix_of_the_extended_system(name, shape, rng):
                 - _extended_residual(ops, law, u, wm, p, f)) / (2 * eps_w)
         expected = du_r - dw_r
         assert np.linalg.norm(k_pd @ v - expected) <= 1e-7 * np.linalg.norm(expected)
+    _, k = ops.assemble(law, u, p, f)
+    assert abs(k_pd - k).max() > 1e-3 * abs(k).max()
+
+
+def test_wall_term_is_the_same_in_both_tangents(rng):
+    """With Coulomb walls the primal–dual tangent adds the same wall-edge matrices as the exact
+    Jacobian (they do not involve w)."""
+    law = LAWS["mu_i"]
+    shape = Rectangle(0.05, 0.01, wall_friction=0.3)
+    ops, problem, u, p, extra = _state(shape, law, rng, coulomb=True)
+    w = _perturbed_direction(ops, law, u, rng)
+    f = problem.forcing
+    bare = dict(extra, wall_friction=0.0)
+    walls_pd = (ops.assemble(law, u, p, f, direction=w, **extra)[1]
+                - ops.assemble(law, u, p, f, direction=w, **bare)[1])
+    k = ops.assemble(law, u, p, f, **extra)[1]
+    walls = k - ops.assemble(law, u, p, f, **bare)[1]
+    assert abs(walls).max() > 1e-10 * abs(k).max()  # 1e3 times the tolerance below
+    # both differences are taken from matrices of size |K|: equal to round-off of that size
+    assert abs(walls_pd - walls).max() <= 1e-13 * abs(k).max()
 
 
 @pytest.mark.parametrize("name", ["mu_i", "granular_second_order", "newtonian"])
@@ -138,6 +163,23 @@ def test_primal_dual_and_exact_newton_solve_the_same_equations(shape):
     a, b = sols["primal_dual"].u_free, sols["exact"].u_free
     assert np.abs(a - b).max() <= 1e-8 * np.abs(b).max()
     assert all(s.residual <= 1e-10 for s in sols.values())
+
+
+@pytest.mark.parametrize("shape", [Rectangle(0.05, 0.01), Semicircle(0.01)],
+                         ids=["rectangle", "semicircle"])
+def test_primal_dual_newton_converges_superlinearly(shape):
+    """The solver's handling of w (updated from the gradient before the step and the full
+    direction, projected, restarted per grid): with chord steps off, μ(I) on 64 × 32 ends with
+    Newton's fast convergence, order >= 1.5 over the last three residuals above 1e-13
+    (measured 1.87 and 2.08; with w never updated the same solves converge linearly, at a
+    rate of 0.5 to 0.7 per step, in more than 40 steps)."""
+    problem = SectionProblem(shape, mu_i_law(), np.radians(25), 1500.0)
+    sol = solve_section(problem, 64, 32, SolverOptions(verbose=False, chord_reduction=0,
+                                                       tolerance=1e-12))
+    fine = [s.residual for s in sol.newton_steps if s.nz == 64]
+    assert len(fine) <= 10
+    r1, r2, r3 = [r for r in fine if r > 1e-13][-3:]
+    assert np.log(r3 / r2) / np.log(r2 / r1) >= 1.5
 
 
 def test_unknown_newton_method_is_refused():

@@ -115,3 +115,28 @@ def test_a_start_the_law_refuses_is_a_convergence_error():
     wild = 1e3 * np.random.default_rng(1).standard_normal(grid.unknown_count)
     with pytest.raises(ConvergenceError, match="16x8: the law refuses the starting state"):
         solve_on_grid(problem, grid, wild, SolverOptions(verbose=False))
+
+
+def test_coulomb_wall_jacobian_keeps_the_grid_pattern():
+    """With Coulomb walls K is the element part plus the wall-edge matrices, added into K's own
+    data: the same numbers as the sparse sum, on the grid's fixed pattern (which the reused LU
+    ordering relies on), whatever the values."""
+    shape = Rectangle(0.05, 0.01, wall_friction=0.3)
+    problem = _problem(shape)
+    ops, u, p, grad = _state(problem, 12, 6)
+    wall_p = problem.normal_weight * (ops.grid.surface_height - ops.wall["y"])
+    common = dict(wall_pressure=wall_p, wall_friction=0.3, slip_regularisation=1e-5)
+    _, k = ops.assemble(problem.law, u, p, problem.forcing, **common)
+    _, bulk = ops.assemble(problem.law, u, p, problem.forcing)
+    w, eps = ops.wall, 1e-5
+    slip = ops.full_field(u)[w["nodes"]] @ w["shape"].T  # u at the edge Gauss points
+    derivative = eps**2 / (slip**2 + eps**2) ** 1.5  # d/du of u/sqrt(u² + ε²)
+    edge = np.einsum("eq,qa,qb->eab", w["weight"] * 0.3 * wall_p * derivative,
+                     w["shape"], w["shape"])
+    rows, cols = np.repeat(w["loc"], 2, axis=1).ravel(), np.tile(w["loc"], (1, 2)).ravel()
+    ok = (rows >= 0) & (cols >= 0)
+    n = ops.free_nodes.size
+    reference = bulk + sp.csr_matrix((edge.ravel()[ok], (rows[ok], cols[ok])), shape=(n, n))
+    assert abs(k - reference).max() <= 1e-12 * abs(reference).max()
+    assert np.array_equal(k.indptr, ops.pattern.indptr)
+    assert np.array_equal(k.indices, ops.pattern.indices)

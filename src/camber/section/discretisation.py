@@ -197,14 +197,16 @@ class ElementOperators:
         free_nodes = np.flatnonzero(free)
         free_index[free_nodes] = np.arange(free_nodes.size)
         pattern, scatter, keep = _stencil_pattern(grid, free_index, nodes_t)
-        wall = cls._wall_edges(grid, free_index) if grid.coulomb_walls else None
+        wall = cls._wall_edges(grid, free_index, pattern) if grid.coulomb_walls else None
         return cls(grid, nodes_t.T, gz.transpose(2, 0, 1), gy.transpose(2, 0, 1), weight.T, n,
                    np.einsum("qa,ae->qe", n, yn).T, np.einsum("qa,ae->qe", n, zn).T,
                    free_index, free_nodes, pattern, scatter, keep, wall)
 
     @staticmethod
-    def _wall_edges(grid: SectionGrid, free_index: np.ndarray) -> dict:
-        """Wall edges (vertical walls at j = 0 and j = n_z): 2 Gauss points each."""
+    def _wall_edges(grid: SectionGrid, free_index: np.ndarray, pattern: sp.csr_matrix) -> dict:
+        """Wall edges (vertical walls at j = 0 and j = n_z): 2 Gauss points each, and the
+        position in K's CSR data of every free–free entry of their 2 × 2 edge matrices (the
+        edge couplings are in the 9-point pattern, so K keeps the grid's fixed pattern)."""
         ncols = grid.nz + 1
         i = np.arange(grid.ny)
         nodes = []
@@ -215,8 +217,20 @@ class ElementOperators:
         length = np.abs(ya[:, 1] - ya[:, 0])
         t = np.array([-_G, _G])
         n = np.stack([(1 - t) / 2, (1 + t) / 2], axis=1)  # (q, 2)
-        return {"nodes": nodes, "loc": free_index[nodes], "shape": n,
-                "weight": 0.5 * length[:, None] * np.ones((1, 2)), "y": ya @ n.T}
+        loc = free_index[nodes]
+        rows = np.repeat(loc, 2, axis=1).ravel()  # entry (edge, a, b) in C order
+        cols = np.tile(loc, (1, 2)).ravel()
+        ok = (rows >= 0) & (cols >= 0)
+        nfree = pattern.shape[0]
+        keys = (np.repeat(np.arange(nfree, dtype=np.int64), np.diff(pattern.indptr)) * nfree
+                + pattern.indices)  # sorted: rows ascending, columns sorted within a row
+        wanted = rows[ok].astype(np.int64) * nfree + cols[ok]
+        position = np.searchsorted(keys, wanted)
+        if not np.array_equal(keys[np.minimum(position, keys.size - 1)], wanted):
+            raise AssertionError("a wall-edge coupling is outside the 9-point pattern")
+        return {"nodes": nodes, "loc": loc, "shape": n,
+                "weight": 0.5 * length[:, None] * np.ones((1, 2)), "y": ya @ n.T,
+                "matrix_entries": ok, "matrix_position": position}
 
     @property
     def gradient_products(self) -> np.ndarray:
@@ -323,8 +337,9 @@ class ElementOperators:
             rw, kw = self._wall_terms(u, wall_pressure, wall_friction, slip_regularisation,
                                       jacobian, picard)
             residual += rw
-            if jacobian:
-                k = k + kw
+            if jacobian:  # into K's own data: its pattern stays the grid's fixed one
+                k.data += np.bincount(self.wall["matrix_position"], weights=kw,
+                                      minlength=k.nnz)
         return residual, k
 
     def _scatter_vector(self, element_vector: np.ndarray) -> np.ndarray:
@@ -348,14 +363,10 @@ class ElementOperators:
         keep = loc >= 0
         rw = np.bincount(loc[keep], weights=re.ravel()[keep], minlength=self.free_nodes.size)
         kw = None
-        if jacobian:
+        if jacobian:  # the free–free entries of the edge matrices, in wall["matrix_position"]
             ds = 1.0 / root if picard else eps**2 / root**3
             ke = np.einsum("eq,qa,qb->eab", fw * ds, w["shape"], w["shape"])
-            rows = np.repeat(w["loc"], 2, axis=1).ravel()
-            cols = np.tile(w["loc"], (1, 2)).ravel()
-            ok = (rows >= 0) & (cols >= 0)
-            n = self.free_nodes.size
-            kw = sp.csr_matrix((ke.ravel()[ok], (rows[ok], cols[ok])), shape=(n, n))
+            kw = ke.ravel()[w["matrix_entries"]]
         return rw, kw
 
     def load_norm(self, forcing: float) -> float:

@@ -17,12 +17,14 @@ the direction field w (dimensionless, at the Gauss points) the down-slope proble
 
 and w + δw is projected back onto |w| <= 1 point by point (the dual feasibility of Chan et al.,
 who scale the step instead; a global scaling froze w on the benchmark grid, the projection does
-not). Where w = ∇u/γ̇_δ, K^pd is the primal exact Jacobian K, so the method is Newton's both in
-the fast phase and at the start of every grid, where w is initialised to ∇u/γ̇_δ.
+not). Where w = ∇u/γ̇_δ, K^pd is the primal exact Jacobian K: at the start of every grid,
+where w is initialised to ∇u/γ̇_δ, and in the limit, so that convergence is quadratic there.
+(The AMG path solves with the symmetric part of K^pd instead, a modified Newton step.)
 
 On the benchmark problem (μ(I), no-slip rectangle, δ = 1e-3 s⁻¹; docs/numerics/section.md
-§4) the primal Newton stalls at the wall–surface corner from 512 × 256 on; this converges in
-7 steps on the finest grid at 400 × 200, 512 × 256 and 640 × 320.
+§4) the primal Newton stalls at the wall–surface corner from 512 × 256 on. With chord steps
+off, this method takes 7 steps on the finest grid at 400 × 200, 512 × 256 and 640 × 320 (one
+damped, then full steps); with the solver's default chord steps, 5 factorisations there.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The down-slope solve: Newton with the exact Jacobian, grid sequencing, LU or AMG-Krylov.
+"""The down-slope solve: primal–dual or exact Newton, grid sequencing, LU or AMG-Krylov.
 
 Problem (docs/numerics/section.md): ∇·q + ρ g sin θ = 0 in the cross-section, q = (σxy, σxz) =
 η(|∇u|, p) ∇u from any camber rheology, p from the bed-normal balance
@@ -19,9 +19,12 @@ Algorithm
    (:mod:`camber.section.primal_dual`): Newton on u and the flux direction w together, which
    removes the stall of the primal Newton at the wall–surface corner.
 3. Linear solver: ``"lu"``: scipy.sparse.linalg.splu with permc_spec="MMD_AT_PLUS_A" (symmetric
-   mode, K is symmetric positive definite for an increasing τ); ``"amg"``: conjugate gradients
-   preconditioned by pyamg smoothed aggregation, with an inexact-Newton forcing term; ``"auto"``
-   picks AMG above ``amg_threshold`` unknowns.
+   mode and diagonal pivots: the exact K is symmetric positive definite for an increasing τ,
+   the primal–dual K^pd is not symmetric but has a positive definite symmetric part for
+   |w| < 1); ``"amg"``: conjugate gradients on K (exact Newton) or on the symmetric part of
+   K^pd (primal–dual Newton: a modified Newton step there), preconditioned by pyamg smoothed
+   aggregation, with an inexact-Newton forcing term; ``"auto"`` picks AMG above
+   ``amg_threshold`` unknowns.
 """
 
 from __future__ import annotations
@@ -171,9 +174,9 @@ class SolverOptions:
 class NewtonStep:
     """One Newton iterate: relative residual |R|/|F| after the step, the accepted step length,
     the linear iterations (1 per LU solve), the wall time (s) of the step and its kind
-    ("newton"; "chord" when the last LU of the exact Jacobian was reused and cut |R| by
-    ``chord_reduction``; "picard" when the Newton step failed its line search and the Kačanov
-    step was taken)."""
+    ("newton"; "chord" when the last LU of the Newton matrix was reused and cut |R| by
+    ``chord_reduction``; "energy" when the step length came from the energy line search;
+    "picard" when the Newton step failed its line search and the Kačanov step was taken)."""
 
     nz: int
     ny: int
@@ -406,7 +409,7 @@ def solve_on_grid(problem: SectionProblem, grid: SectionGrid, u_start: np.ndarra
 
     Each iteration first tries a *chord* step with the last LU when the previous step was a
     full Newton step in the fast phase (it must cut |R| by ``chord_reduction``, else it is
-    discarded and a Newton step with a fresh exact Jacobian is taken); the Jacobian is only
+    discarded and a Newton step with a fresh Newton matrix is taken); the matrix is only
     assembled at accepted iterates, when a factorisation is needed.
     """
     log = log or _Log(False)
@@ -496,9 +499,12 @@ def solve_on_grid(problem: SectionProblem, grid: SectionGrid, u_start: np.ndarra
         if found is None:
             history.append(rel)
             break
-        if w is not None:  # the dual Newton update from the full direction δu, projected
+        if w is not None and kind_step != "picard":
+            # the dual Newton update from the full direction δu, projected
             w = direction_update(w, *grad, *ops.gradient(ops.full_field(du)), delta)
         lam, u, p, grad, r, n_new = found
+        if w is not None and kind_step == "picard":  # no dual direction: restart w there
+            w = consistent_direction(*grad, delta)
         lam_last = lam
         # a chord step next only after a full step that converged fast enough to reach the
         # tolerance in at most chord_steps more at that rate, and never after Kačanov
