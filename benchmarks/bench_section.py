@@ -184,8 +184,8 @@ _SUBPROCESS_SECONDS = float(os.environ.get("CAMBER_BENCH_AMG_SECONDS", "1200"))
 
 def amg_scaling(sizes, lu_sizes):
     print("AMG path (pyamg SA + CG; grids of <= 50 000 unknowns of the sequence use LU): one "
-          "fresh process per size, peak RSS by resource.getrusage in that process (on Linux "
-          "ru_maxrss starts from the parent's RSS at fork: VmHWM is printed in the raw line)")
+          "fresh process per size; peak RSS = VmHWM of that process (ru_maxrss, also in the raw "
+          "line, starts from the parent's RSS at fork on Linux)")
     print(f"{'grid':>11} {'N':>9} {'wall s':>8} {'cpu s':>8} {'steps':>6} {'fine':>5} "
           f"{'CG its':>7} {'AMG MB':>9} {'LU MB':>9} {'ratio':>6} {'peak RSS MB':>12}")
     lu = [r for r in (_subprocess("--lu-one", nz, ny) for nz, ny in lu_sizes) if "N" in r]
@@ -204,11 +204,13 @@ def amg_scaling(sizes, lu_sizes):
             lu_mb, mark, extrapolated = 12 * np.exp(a) * r["N"] ** b / 1e6, "*", True
         ours = r["amg_bytes"] / 1e6  # includes K (level 0)
         r["storage_ratio"] = ours / lu_mb
+        # VmHWM is this process's own peak; ru_maxrss starts from the parent's RSS at fork
+        r["peak"] = r["vm_hwm"] if np.isfinite(r["vm_hwm"]) else r["peak_rss"]
         rows.append(r)
         print("   ", r)
         print(f"{nz:>6}x{ny:<4} {r['N']:>9} {r['wall']:>8.1f} {r['cpu']:>8.1f} {r['steps']:>6} "
               f"{r['fine_steps']:>5} {r['cg_its']:>7} {ours:>9.1f} {lu_mb:>8.1f}{mark:1} "
-              f"{ours / lu_mb:>6.3f} {r['peak_rss'] / 1e6:>12.0f}")
+              f"{ours / lu_mb:>6.3f} {r['peak'] / 1e6:>12.0f}")
     if len(lu) >= 2:
         note = " (LU MB marked * extrapolated with this fit)" if extrapolated else ""
         print(f"LU fill from nnz(L)+nnz(U) at N = {', '.join(str(x['N']) for x in lu)}: "
@@ -222,7 +224,7 @@ def amg_scaling(sizes, lu_sizes):
     if rows:
         big = rows[-1]
         print(f"at N = {big['N']}: AMG storage / LU = {big['storage_ratio']:.3f} (target <= 0.25),"
-              f" peak RSS {big['peak_rss'] / 1e6:.0f} MB (target < 3000 MB)")
+              f" peak RSS {big['peak'] / 1e6:.0f} MB (target < 3000 MB)")
     return rows
 
 

@@ -128,7 +128,10 @@ class SolverOptions:
     diverged on the benchmark at 512 × 256). On the benchmark at 640 × 320 the primal–dual
     Newton takes 8 fine-grid steps from coarse grids solved to 1e-5, 1e-2 or 1e-1, and 12
     from 0.3; 1e-1 saves 8 coarse-grid factorisations against 1e-2. ``"amg"`` (or ``"auto"`` above
-    ``amg_threshold``) uses the direct solver on grids of at most ``direct_below`` unknowns.
+    ``amg_threshold``) uses the direct solver on grids of at most ``direct_below`` unknowns,
+    and on the coarser grids of the sequence up to ``coarse_direct_below`` unknowns (at 10⁶
+    unknowns the largest of them, 2.6·10⁵, has LU factors of 0.22 of the finest grid's LU,
+    and they are freed before the finest grid is solved; measured 10 % faster there).
     ``chord_reduction``: a chord step (the last LU reused) is accepted only if it cuts |R| by
     this factor; 0 disables chord steps (every step then refactorises the Jacobian).
     ``chord_steps``: a chord step is tried next only if, at the reduction of the step just
@@ -149,6 +152,7 @@ class SolverOptions:
     # LU up to ~10⁶ unknowns: faster than the AMG path there (docs/numerics/section.md §4, §6)
     amg_threshold: int = 1_200_000
     direct_below: int = 50_000
+    coarse_direct_below: int = 300_000
     chord_reduction: float = 0.5
     chord_steps: int = 8
     stall_step: float = 1 / 8
@@ -665,7 +669,9 @@ def solve_section(problem: SectionProblem, nz: int, ny: int,
                 coarse = options.coarse_tolerance
                 if coarse is None:
                     coarse = 1e-1 if options.newton == "primal_dual" else 1e-5
-                level_options = replace(options, tolerance=max(options.tolerance, coarse))
+                level_options = replace(options, tolerance=max(options.tolerance, coarse),
+                                        direct_below=max(options.direct_below,
+                                                         options.coarse_direct_below))
             state = solve_on_grid(problem, level, start, level_options, log,
                                   level=f"[{n + 1}/{len(levels)}] ")
             steps.extend(state.steps)
