@@ -44,9 +44,9 @@ def _width_averaged_ratio(sol):
 
 def test_width_averaged_friction_follows_jfp_relation():
     """⟨σxy/p⟩ = tan θ − μ_w ζ/W through the flowing layer (0.1 h ≤ ζ ≤ 0.95 h; nearer the
-    surface both σxy and p → 0 and the ratio of their discretisation errors is O(1)). Deviation at
-    ζ = 0.95 h: 6.6e-3 (20×32), 3.3e-3 (40×64), 1.9e-3 (80×128): first order, from the wall
-    regularisation and the wall-bed corner; at ζ ≤ 0.65 h it is ≤ 1.1e-3 on 40×64."""
+    surface both σxy and p → 0 and the ratio of their discretisation errors is O(1)). Largest
+    deviation over the layer: 4.9e-3 (20×32), 3.3e-3 (40×64), from the wall regularisation and
+    the wall-bed corner; over ζ ≤ 0.65 h: 2.4e-3 and 1.9e-3 (measured 13 Dec 2026)."""
     devs = []
     for n in ((20, 32), (40, 64)):
         sol, h = _solve(0.02, 0.25, n)
@@ -64,7 +64,7 @@ def test_width_averaged_friction_follows_jfp_relation():
 
 def test_flowing_depth_scales_with_width():
     """JFP: h/W is set by θ and μ_w alone. Doubling W doubles the flowing depth at the centre
-    (first static cell below the surface) within 2% (measured 1.435 h_JFP for both widths)."""
+    (first static cell below the surface) within 2% (measured 1.465 h_JFP for both widths)."""
     depths = []
     for width in (0.02, 0.04):
         sol, h = _solve(width, 0.25, (40, 64))

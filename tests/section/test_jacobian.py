@@ -5,7 +5,8 @@ Jacobian is exact at fixed p; p is re-evaluated from u between Newton steps, see
 camber.section.solver). Central differences have truncation error O(ε²) and round-off
 O(|R| 1e-16/ε). Measured for μ(I) in the semicircle: the discrepancy falls as ε² (1.7e-3, 1.7e-5,
 1.7e-7, 1.7e-9 for ε = 1e-3 ... 1e-6 of the field scale; the constant is large where γ̇ ~ δ), so at
-ε = 1e-6 what remains (< 2e-9) is truncation, well below the 1e-7 tolerance.
+ε = 1e-6 what remains (< 2e-9) is truncation, well below the 1e-7 tolerance. The largest
+discrepancy of all cases is 3.0e-8, for N2(I) in the semicircle (measured 13 Dec 2026).
 """
 
 import numpy as np

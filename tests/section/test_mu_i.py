@@ -66,8 +66,9 @@ def _successive_differences(problem, grids, columns=8):
 def test_flux_and_surface_velocity_converge_at_declared_order():
     """Validation 5, μ(I) with Coulomb side walls (μ_w = 0.25, W = 20 mm, D = 15 mm), grids
     16×32 ... 128×256: the successive differences of the flux and of U(z) (9 common columns)
-    fall at the declared order 2 of the Q1 scheme (observed: 1.90 then 1.94 for the flux, 1.94
-    for U(z) between the finer pairs), within 0.2."""
+    fall at the declared order 2 of the Q1 scheme within 0.2 (measured: flux differences 4.12e-8,
+    1.10e-8, 3.10e-9 m³/s, local orders 1.90 and 1.83, fitted 1.87; U(z) local orders 1.94 and
+    1.71, fitted 1.83)."""
     problem = SectionProblem(Rectangle(0.02, 0.015, wall_friction=0.25), mu_i_law(), SLOPE, RHO)
     dq, du = _successive_differences(problem, [(16, 32), (32, 64), (64, 128), (128, 256)])
     assert abs(observed_order([1, 2, 4], dq) - 2.0) <= 0.2, dq
