@@ -187,6 +187,14 @@ def test_unknown_newton_method_is_refused():
         SolverOptions(newton="secant")
 
 
+@pytest.mark.parametrize("field, value", [("chord_steps", 0), ("max_iterations", 2.5),
+                                          ("coarse_direct_below", -1),
+                                          ("coarse_tolerance", 1.5)])
+def test_bad_solver_option_is_named(field, value):
+    with pytest.raises(InputError, match=field):
+        SolverOptions(**{field: value})
+
+
 @pytest.mark.slow
 def test_primal_dual_newton_clears_the_corner_stall():
     """The benchmark problem (issue 7: μ(I), no-slip 100 × 10 mm rectangle, θ = 25°,

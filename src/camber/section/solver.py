@@ -172,6 +172,11 @@ class SolverOptions:
                              "None or 0 < coarse_tolerance < 1")
         if not (0 <= self.chord_reduction < 1):
             raise InputError("chord_reduction", self.chord_reduction, "0 <= chord_reduction < 1")
+        for name, least in (("chord_steps", 1), ("max_iterations", 1), ("direct_below", 0),
+                            ("coarse_direct_below", 0)):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, np.integer)) and value >= least):
+                raise InputError(name, value, f"an integer >= {least}")
 
 
 @dataclass(frozen=True)
