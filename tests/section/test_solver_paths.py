@@ -30,7 +30,7 @@ def _state(problem, nz, ny, seed=0):
     rng = np.random.default_rng(seed)
     u = 0.3 * rng.random(grid.unknown_count)
     lith = _lithostatic(problem, ops)
-    p, grad = _pressure(problem, ops, u, lith)
+    p, grad, _ = _pressure(problem, ops, u, lith)
     return ops, u, p, grad
 
 

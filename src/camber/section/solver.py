@@ -41,7 +41,7 @@ import scipy.sparse.linalg as spla
 from camber.errors import ConvergenceError, InputError
 from camber.section.discretisation import ElementOperators
 from camber.section.geometry import SectionGrid, refine_nodal_values
-from camber.section.pressure import pressure_and_shear_stress, pressure_from_bed_normal_balance
+from camber.section.pressure import pressure_and_shear_stress
 from camber.section.primal_dual import consistent_direction, direction_update
 
 __all__ = ["SectionProblem", "SolverOptions", "NewtonStep", "solve_section", "solve_on_grid"]
@@ -125,10 +125,10 @@ class SolverOptions:
     ``coarse_tolerance`` (or ``tolerance`` if larger) the one on the coarser grids of the
     sequence, whose solutions only serve as starting guesses; None means 1e-1 for the
     primal–dual Newton and 1e-5 for the exact one (which, from coarse grids solved to 1e-2,
-    diverged on the benchmark at 512 × 256). On the benchmark at 640 × 320 the primal–dual
-    Newton takes 8 fine-grid steps from coarse grids solved to 1e-5, 1e-2 or 1e-1, and 12
-    from 0.3; 1e-1 saves 8 coarse-grid factorisations against 1e-2. ``"amg"`` (or ``"auto"`` above
-    ``amg_threshold``) uses the direct solver on grids of at most ``direct_below`` unknowns,
+    diverged on the benchmark at 512 × 256). On the benchmark at 640 × 320 (measured with
+    chord steps at a 10× cut) the primal–dual Newton takes 8 fine-grid steps from coarse
+    grids solved to 1e-5, 1e-2 or 1e-1, and 12 from 0.3; 1e-1 saves 8 coarse-grid
+    factorisations against 1e-2. ``"amg"`` (or ``"auto"`` above ``amg_threshold``) uses the direct solver on grids of at most ``direct_below`` unknowns,
     and on the coarser grids of the sequence up to ``coarse_direct_below`` unknowns (at 10⁶
     unknowns the largest of them, 2.6·10⁵, has LU factors of 0.22 of the finest grid's LU,
     and they are freed before the finest grid is solved; measured 10 % faster there).
@@ -252,9 +252,12 @@ def _lithostatic(problem: SectionProblem, ops: ElementOperators) -> np.ndarray:
 
 
 def _pressure(problem, ops, u_free, lithostatic):
-    """p at the Gauss points (Pa) and the gradient it was computed from."""
-    gz, gy = ops.gradient(ops.full_field(u_free))
-    return pressure_from_bed_normal_balance(problem.law, gz, gy, lithostatic), (gz, gy)
+    """p at the Gauss points (Pa), the gradient it was computed from, and τ(γ̇, p) when the
+    pressure fixed point evaluated it at that p (else None;
+    :func:`camber.section.pressure.pressure_and_shear_stress`)."""
+    grad = ops.gradient(ops.full_field(u_free))
+    p, tau = pressure_and_shear_stress(problem.law, *grad, lithostatic)
+    return p, grad, tau
 
 
 def _wall_pressure(problem, ops):
@@ -547,8 +550,7 @@ def solve_on_grid(problem: SectionProblem, grid: SectionGrid, u_start: np.ndarra
 def _evaluate(problem, ops, u_try, lith, f, common):
     """(u, p, ∇u, R, |R|) at a trial state, or None if the law refuses it (e.g. p < 0)."""
     try:
-        grad = ops.gradient(ops.full_field(u_try))
-        p_try, tau = pressure_and_shear_stress(problem.law, *grad, lith)
+        p_try, grad, tau = _pressure(problem, ops, u_try, lith)
         r_try, _ = ops.assemble(problem.law, u_try, p_try, f, jacobian=False, gradient=grad,
                                 shear_stress=tau, **common)
     except _TRIAL_FAILURES:
