@@ -125,13 +125,14 @@ class SolverOptions:
     ``coarse_tolerance`` (or ``tolerance`` if larger) the one on the coarser grids of the
     sequence, whose solutions only serve as starting guesses; None means 1e-1 for the
     primal–dual Newton and 1e-5 for the exact one (which, from coarse grids solved to 1e-2,
-    diverged on the benchmark at 512 × 256). On the benchmark at 640 × 320 (measured with
-    chord steps at a 10× cut) the primal–dual Newton takes 8 fine-grid steps from coarse
-    grids solved to 1e-5, 1e-2 or 1e-1, and 12 from 0.3; 1e-1 saves 8 coarse-grid
-    factorisations against 1e-2. ``"amg"`` (or ``"auto"`` above ``amg_threshold``) uses the
-    direct solver on grids of at most ``direct_below`` unknowns, and on the coarser grids of the sequence up to ``coarse_direct_below`` unknowns (at 10⁶
-    unknowns the largest of them, 2.6·10⁵, has LU factors of 0.22 of the finest grid's LU,
-    and they are freed before the finest grid is solved; measured 10 % faster there).
+    diverged on the benchmark at 512 × 256). On the benchmark at 640 × 320 (measured with chord
+    steps at a 10× cut) the primal–dual Newton takes 8 fine-grid steps from coarse grids solved
+    to 1e-5, 1e-2 or 1e-1, and 12 from 0.3; 1e-1 saves 8 coarse-grid factorisations against
+    1e-2. ``"amg"`` (or ``"auto"`` above ``amg_threshold``) uses the direct solver on grids of
+    at most ``direct_below`` unknowns, and on the coarser grids of the sequence up to
+    ``coarse_direct_below`` unknowns (at 10⁶ unknowns the largest of them, 2.6·10⁵, has LU
+    factors of 0.22 of the finest grid's LU, and they are freed before the finest grid is
+    solved; measured 10 % faster there).
     ``chord_reduction``: a chord step (the last LU reused) is accepted only if it cuts |R| by
     this factor; 0 disables chord steps (every step then refactorises the Jacobian).
     ``chord_steps``: a chord step is tried next only if, at the reduction of the step just
