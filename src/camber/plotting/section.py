@@ -82,9 +82,6 @@ def _surface_nodes(ds):
     """z (m) of the surface nodes carrying ``surface_deflection`` and the flat height H0 (m):
     the row of the (z_fine, y_fine) node arrays with the highest mean y, along the cross-slope
     axis (the one along which z varies)."""
-    if "surface_z" in ds:
-        z = ds["surface_z"].values
-        return z, float(ds["y"].values.max())
     zf, yf = ds["z_fine"].values, ds["y_fine"].values
     n = ds["surface_deflection"].size
     # the cross-slope axis: along it z varies; across it (down a column) z is (nearly) constant
@@ -275,6 +272,8 @@ def section_figure(ds):
     bottom.grid(alpha=0.3)
     last = bottom
     if secondary:
+        from camber.section.secondary import centre_minus_edge
+
         dh_ax = axes[-1]
         zs, _ = _surface_nodes(ds)
         dh = ds["surface_deflection"].values
@@ -284,7 +283,7 @@ def section_figure(ds):
         dh_ax.set_ylabel(f"δh = H − H0 ({unit})")
         dh_ax.grid(alpha=0.3)
         drange = float(ds.attrs.get("surface_deflection_centre_minus_edge_m",
-                                    dh[dh.size // 2] - dh[0]))
+                                    centre_minus_edge(dh)))
         dh_ax.set_title(f"surface deflection (true scale, zero mean); "
                         f"Δh = h(centre) − h(edge) = {drange * mult:.3g} {unit}", fontsize=9)
         last = dh_ax
