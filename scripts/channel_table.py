@@ -28,6 +28,7 @@ from camber.channel.curves import PAPER_FLOW_RATES, small_kappa_asymptotics
 from camber.channel.problem import ChannelProblem
 from camber.channel.solution import solve_channel
 from camber.flow_rules import material
+from camber.io.atomic import write_file_atomic
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "channel.md"
 SLOPE_DEG = 22.5
@@ -149,9 +150,7 @@ def main(argv: list[str] | None = None) -> int:
         else:
             print(body)
     if args.write:
-        tmp = DOC.with_suffix(".md.tmp")
-        tmp.write_text(text, encoding="utf-8")
-        tmp.replace(DOC)
+        write_file_atomic(DOC, text)
     return status
 
 
