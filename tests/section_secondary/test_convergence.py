@@ -16,6 +16,7 @@ order 3.7.)
 
 import numpy as np
 
+from tests.convergence import local_orders
 from tests.section_secondary.test_granular_channel import _solve
 
 
@@ -41,7 +42,7 @@ def test_vortex_strength_and_deflection_converge_at_declared_order():
     # with the two contact-line corners, slower (measured 1.66)
     inner = np.s_[:, 8:-8]
     change = [np.abs(pressure[i + 1] - pressure[i])[inner].max() for i in (0, 1)]
-    assert np.log2(change[0] / change[1]) > 1.8, change
+    assert local_orders(change)[0] > 1.8, change
     full = [np.abs(pressure[i + 1] - pressure[i]).max() for i in (0, 1)]
-    assert np.log2(full[0] / full[1]) > 1.5, full
+    assert local_orders(full)[0] > 1.5, full
     assert full[1] < 2e-4 * np.abs(pressure[2]).max()

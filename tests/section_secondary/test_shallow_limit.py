@@ -38,7 +38,7 @@ from camber.symbolic import cross_flow as cf
 from camber.symbolic import curved_bed as cb
 from camber.symbolic.generated import height_exponent_power_law
 from camber.symbolic.symbols import F0, M1, N2, U, Z, alpha, g_y, m, u, y
-from tests.section.laws import observed_order
+from tests.convergence import local_orders, observed_order
 
 DEPTH = 0.01
 SLOPE = np.radians(25.0)
@@ -80,11 +80,6 @@ def _velocity_error(ratio, nz, ny):
     return (float(error), abs(prediction.shape_ratio[centre] - 5 / 14),
             abs(prediction.shape_flux[centre] - 3 / 5),
             abs(prediction.height_exponent[centre] - bagnold_exponent))
-
-
-def _local_orders(ratios, errors):
-    return [np.log(errors[k] / errors[k + 1]) / np.log(ratios[k + 1] / ratios[k])
-            for k in range(len(errors) - 1)]
 
 
 # --- the curved-bed thin-layer theory, derived (camber.symbolic.curved_bed) ----------------------
@@ -162,7 +157,7 @@ def test_centre_velocity_is_the_side_by_side_bagnold_flow():
                                          strict=True)
     assert errors[0] > errors[1] > errors[2]
     assert abs(observed_order(RATIOS, errors) - 2) < 0.2, errors
-    assert abs(_local_orders(RATIOS, errors)[-1] - 2) < 0.1, errors
+    assert abs(local_orders(errors, RATIOS[1] / RATIOS[0])[-1] - 2) < 0.1, errors
     for moments in (m_err, f0_err, lam_err):
         assert moments[0] > 3 * moments[1] > 9 * moments[2], moments
 
@@ -181,7 +176,7 @@ def test_surface_follows_the_curved_bed_eq20(study):
     assert errors[0] > errors[1] > errors[2]
     assert errors[-1] < 3e-3
     assert abs(observed_order(RATIOS, errors) - 2) < 0.25, errors
-    assert abs(_local_orders(RATIOS, errors)[-1] - 2) < 0.15, errors
+    assert abs(local_orders(errors, RATIOS[1] / RATIOS[0])[-1] - 2) < 0.15, errors
 
 
 def test_surface_cross_velocity_follows_eq22(study):
@@ -193,7 +188,7 @@ def test_surface_cross_velocity_follows_eq22(study):
     assert errors[0] > errors[1] > errors[2]
     assert errors[-1] < 0.015
     assert 1.4 < observed_order(RATIOS, errors) < 2.1, errors
-    local = _local_orders(RATIOS, errors)
+    local = local_orders(errors, RATIOS[1] / RATIOS[0])
     assert local[1] > local[0], local
 
 
@@ -281,7 +276,7 @@ def test_shallow_limit_study_with_refinement():
         series[key] = {r: refined[r][key] for r in ratios}
     for key, data in series.items():
         errors = [data[r] for r in ratios]
-        orders[key] = (observed_order(ratios, errors), _local_orders(ratios, errors))
+        orders[key] = (observed_order(ratios, errors), local_orders(errors, ratios[1] / ratios[0]))
         print(f"{key}: order {orders[key][0]:.3f}, local "
               + ", ".join(f"{v:.3f}" for v in orders[key][1]))
         assert all(a > b for a, b in zip(errors, errors[1:], strict=False)), (key, errors)
