@@ -276,7 +276,7 @@ def flat_surface_net_cross_flow() -> tuple[sp.Expr, sp.Expr]:
     mw = sp.integrate(sp.expand(w_y.subs(y, _y_prime)), (_y_prime, B, y))
     net = sp.integrate(sp.expand(mw), (y, B, D))
     q, moment = _flux_and_moment(velocity, D)
-    claim = -(1 - N2) * sp.diff(delta_h, Z) * q - N2 * sp.diff(moment, Z)
+    claim = net_cross_flow_template(N2, sp.diff(delta_h, Z), q, sp.diff(moment, Z))
     return net, claim
 
 
