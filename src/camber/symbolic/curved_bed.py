@@ -48,7 +48,28 @@ from functools import cache
 import sympy as sp
 
 from camber.symbolic import momentum as mo
-from camber.symbolic.symbols import F0, M1, N2, H, U, Z, eps, f, g_y, mu, p, s, u, w, y
+from camber.symbolic.symbols import (
+    F0,
+    M1,
+    N2,
+    H,
+    H_s,
+    H_z,
+    U,
+    U_s,
+    U_z,
+    Z,
+    eps,
+    f,
+    g_y,
+    mu,
+    p,
+    s,
+    to_plain,
+    u,
+    w,
+    y,
+)
 
 __all__ = [
     "S", "B", "D", "depth", "delta_h",
@@ -84,8 +105,7 @@ _P, _Q = sp.Function("P"), sp.Function("Q")
 
 # plain symbols for the lambdified results
 q_s, q_z, M_z = sp.symbols("q q_z M_z", real=True)
-S_z, U_z, H_z, M1_z = sp.symbols("S_z U_z H_z M1_z", real=True)
-H_s, U_s = sp.symbols("H U", positive=True)
+S_z, M1_z = sp.symbols("S_z M1_z", real=True)  # H_s, U_s, H_z, U_z: camber.symbolic.symbols
 
 
 def _cross_shear(pressure: sp.Expr, surface: sp.Expr, isotropic: sp.Expr = sp.S.Zero,
@@ -245,16 +265,8 @@ def flat_bed_surface_mu_w() -> sp.Expr:
     """μ w|_{s=0} from the curved-bed result with B = 0, S = H, q = H U F0 (fixed F0), in the
     plain symbols H, U, H_z, U_z of camber.symbolic.symbols: must equal
     cross_flow.profile_surface_mu_w() (Eq. 22, general f)."""
-    from camber.symbolic.symbols import H_s as Hp
-    from camber.symbolic.symbols import H_z as Hzp
-    from camber.symbolic.symbols import U_s as Up
-    from camber.symbolic.symbols import U_z as Uzp
-
-    hh, uu = sp.Function("Hf")(Z), sp.Function("Uf")(Z)
-    result = surface_mu_w_template(N2, uu, sp.diff(hh, Z), sp.diff(hh * uu * F0, Z))
-    result = result.subs({sp.Derivative(hh, Z): Hzp, sp.Derivative(uu, Z): Uzp}).subs(
-        {hh: Hp, uu: Up})
-    return sp.collect(sp.expand(result), [Hzp, Uzp])
+    result = surface_mu_w_template(N2, U, sp.diff(H, Z), sp.diff(H * U * F0, Z))
+    return sp.collect(sp.expand(to_plain(result)), [H_z, U_z])
 
 
 @cache
