@@ -1,0 +1,87 @@
+"""The `tabulated` cross-section (issue 7: "a shape: rectangle, semicircle, parabola or tabulated
+b(z)").
+
+Exact identity: a table that samples the parabola at the grid's own columns gives the same
+grid as `Parabola` (PCHIP passes through the samples and preserves their shape, so the
+deepest point is the sampled one), hence the same discrete solution, to round-off. Tables
+whose samples fall between the grid columns test the interpolation: the flux error is the
+PCHIP error of the bed and falls with the table spacing.
+"""
+
+import numpy as np
+import xarray as xr
+
+from camber.cli import main
+from camber.section import Parabola, SectionProblem, SolverOptions, Tabulated, solve_section
+from tests.convergence import observed_order
+from tests.section.laws import GRAIN_DENSITY, PACKING, mu_i_law
+
+QUIET = SolverOptions(verbose=False)
+SLOPE = np.radians(25)
+RHO = PACKING * GRAIN_DENSITY
+WIDTH, DEPTH = 0.05, 0.01
+
+
+def _solve(shape, nz=32, ny=16):
+    return solve_section(SectionProblem(shape, mu_i_law(), SLOPE, RHO), nz, ny, QUIET)
+
+
+def test_table_on_the_grid_columns_is_the_parabola():
+    parabola = Parabola(WIDTH, DEPTH)
+    z = parabola.column_positions(32)
+    table = _solve(Tabulated(tuple(z), tuple(parabola.bed_depth(z))))
+    exact = _solve(parabola)
+    assert np.abs(table.grid.y - exact.grid.y).max() <= 1e-15
+    assert np.abs(table.velocity - exact.velocity).max() <= 1e-9 * np.abs(exact.velocity).max()
+    assert abs(table.flux / exact.flux - 1) <= 1e-9
+
+
+def test_finer_table_interpolates_the_parabola():
+    """Tables of 51, 101, 201 samples, grid columns (48) between the samples: the flux differs
+    from the parabola's on the same grid only by the PCHIP error of the bed, which falls at
+    about third order (measured 1.06e-5, 1.31e-6, 1.28e-7; local orders 3.0 and 3.4)."""
+    parabola = Parabola(WIDTH, DEPTH)
+    exact = _solve(parabola, nz=48, ny=16).flux
+    intervals, errors = (50, 100, 200), []
+    for n in intervals:
+        z = np.linspace(-WIDTH / 2, WIDTH / 2, n + 1)
+        table = _solve(Tabulated(tuple(z), tuple(parabola.bed_depth(z))), nz=48, ny=16)
+        errors.append(abs(table.flux / exact - 1))
+    assert errors[0] < 1e-4
+    assert observed_order(intervals, errors) > 2.5, errors
+
+
+def test_tabulated_config_reaches_the_solver(tmp_path):
+    """`shape = "tabulated"` with unit-carrying lists in the TOML: the command's flux is that of
+    the same table solved directly."""
+    parabola = Parabola(WIDTH, DEPTH)
+    z = parabola.column_positions(16)
+    b = parabola.bed_depth(z)
+    lists = ", ".join(f'"{v * 1e3:.17g} mm"' for v in z), ", ".join(f'"{v * 1e3:.17g} mm"'
+                                                                      for v in b)
+    cfg = tmp_path / "t.toml"
+    cfg.write_text(f"""
+[geometry]
+shape = "tabulated"
+z = [{lists[0]}]
+bed_depth = [{lists[1]}]
+[flow]
+slope = "25 deg"
+[rheology]
+law = "newtonian"
+viscosity = "1 Pa s"
+density = "1000 kg/m^3"
+[grid]
+nz = 16
+ny = 8
+""")
+    out = tmp_path / "t.nc"
+    assert main(["section", str(cfg), "--out", str(out), "--quiet"]) == 0
+    from camber.rheology import NewtonianFluid
+
+    direct = solve_section(SectionProblem(Tabulated(tuple(z), tuple(b)),
+                                          NewtonianFluid(viscosity=1.0), SLOPE, 1000.0), 16, 8,
+                           QUIET)
+    ds = xr.open_dataset(out, engine="h5netcdf")
+    assert abs(float(ds.flux) / direct.flux - 1) <= 1e-9
+    ds.close()
