@@ -183,7 +183,8 @@ _SUBPROCESS_SECONDS = float(os.environ.get("CAMBER_BENCH_AMG_SECONDS", "1200"))
 
 
 def amg_scaling(sizes, lu_sizes):
-    print("AMG path (pyamg SA + CG; grids of <= 50 000 unknowns of the sequence use LU): one "
+    print("AMG path (pyamg SA + CG on the finest grid; the coarser grids of the sequence up to "
+          "300 000 unknowns use LU): one "
           "fresh process per size; peak RSS = VmHWM of that process (ru_maxrss, also in the raw "
           "line, starts from the parent's RSS at fork on Linux)")
     print(f"{'grid':>11} {'N':>9} {'wall s':>8} {'cpu s':>8} {'steps':>6} {'fine':>5} "
