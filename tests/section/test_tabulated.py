@@ -15,6 +15,7 @@ from camber.cli import main
 from camber.section import Parabola, SectionProblem, SolverOptions, Tabulated, solve_section
 from tests.convergence import observed_order
 from tests.section.laws import GRAIN_DENSITY, PACKING, mu_i_law
+from tests.section.test_cli import CONFIG
 
 QUIET = SolverOptions(verbose=False)
 SLOPE = np.radians(25)
@@ -60,21 +61,9 @@ def test_tabulated_config_reaches_the_solver(tmp_path):
     lists = ", ".join(f'"{v * 1e3:.17g} mm"' for v in z), ", ".join(f'"{v * 1e3:.17g} mm"'
                                                                       for v in b)
     cfg = tmp_path / "t.toml"
-    cfg.write_text(f"""
-[geometry]
-shape = "tabulated"
-z = [{lists[0]}]
-bed_depth = [{lists[1]}]
-[flow]
-slope = "25 deg"
-[rheology]
-law = "newtonian"
-viscosity = "1 Pa s"
-density = "1000 kg/m^3"
-[grid]
-nz = 16
-ny = 8
-""")
+    geometry = f'shape = "tabulated"\nz = [{lists[0]}]\nbed_depth = [{lists[1]}]'
+    cfg.write_text(CONFIG.replace('shape = "rectangle"\nwidth = "50 mm"\ndepth = "10 mm"', geometry)
+                   .replace("nz = 24\nny = 12", "nz = 16\nny = 8"))
     out = tmp_path / "t.nc"
     assert main(["section", str(cfg), "--out", str(out), "--quiet"]) == 0
     from camber.rheology import NewtonianFluid
