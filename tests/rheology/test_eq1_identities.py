@@ -14,15 +14,13 @@ from camber.rheology import (
     Constant,
     GranularSecondOrderFluid,
     LinearInI,
-    MuI,
     SecondOrderFluid,
     kinematics_from_callable,
 )
+from tests.laws import JFP
 from tests.rheology.fields import QuadraticField, random_rotation
 
 pytestmark = [pytest.mark.analytic, pytest.mark.property]
-
-JFP = MuI(mu_s=0.3819, mu_2=0.6435, i_0=0.279)
 
 
 def simple_shear(gamma):

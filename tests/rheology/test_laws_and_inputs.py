@@ -19,10 +19,9 @@ from camber.rheology import (
     equation_of_state_pressure,
     inertial_number,
 )
+from tests.laws import JFP
 
 pytestmark = [pytest.mark.analytic, pytest.mark.property]
-
-JFP = MuI(mu_s=0.3819, mu_2=0.6435, i_0=0.279)
 
 
 def test_mu_i_limits_and_midpoint():

@@ -10,7 +10,7 @@ import pytest
 
 from camber.section import Rectangle, SectionProblem, SolverOptions, solve_section
 from camber.symbolic.section_balance import rectilinear_identities
-from tests.section.laws import every_law, mu_i_law
+from tests.laws import every_law, mu_i_law
 
 pytestmark = pytest.mark.analytic
 

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from camber.section import Rectangle, SectionProblem, SolverOptions, solve_section
-from tests.section.laws import GRAIN_DENSITY, MU_S, PACKING, mu_i_law
+from tests.laws import GRAIN_DENSITY, MU_S, PACKING, mu_i_law
 
 pytestmark = pytest.mark.analytic
 

@@ -15,7 +15,7 @@ from camber.section import Rectangle, SectionProblem, Semicircle, SolverOptions,
 from camber.section.analytic import newtonian_rectangle, newtonian_rectangle_flux
 from camber.section.error_estimate import SAFETY_FACTOR, richardson_estimate, sequence_estimates
 from camber.section.geometry import Grading
-from tests.section.laws import GRAIN_DENSITY, PACKING, bagnold_profile, mu_i_law
+from tests.laws import GRAIN_DENSITY, PACKING, bagnold_profile, mu_i_law
 
 ESTIMATE = SolverOptions(verbose=False, error_estimate=True)
 SLOPE = np.radians(25)
@@ -112,7 +112,7 @@ def test_estimate_bounds_the_true_error_newtonian_semicircle():
 @pytest.mark.analytic
 def test_estimate_bounds_the_surface_velocity_error_of_bagnold():
     """μ(I), W/h = 50 (no-slip walls far from the centre): max U against the Bagnold surface
-    velocity (docs/references.md, Bagnold formula, computed in tests/section/laws.py), graded grid
+    velocity (docs/references.md, Bagnold formula, computed in tests/laws.py), graded grid
     400 × 32 from 100 × 8 and 200 × 16. The walls change U at the centre by far less than the
     discretisation error here; measured estimate / true error 1.31 (observed order 1.92)."""
     h = 5e-3

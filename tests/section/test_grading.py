@@ -26,7 +26,7 @@ from camber.section import (
 from camber.section.analytic import newtonian_rectangle, newtonian_rectangle_flux
 from camber.section.geometry import Grading
 from tests.convergence import assert_order, local_orders
-from tests.section.laws import GRAIN_DENSITY, PACKING, mu_i_law
+from tests.laws import GRAIN_DENSITY, PACKING, mu_i_law
 
 QUIET = SolverOptions(verbose=False)
 GRADED = Grading(surface=2.0, walls=2.0, wall_band=0.2)

@@ -16,7 +16,7 @@ import pytest
 from camber.section import Rectangle, SectionGrid, SectionProblem, Semicircle
 from camber.section.discretisation import ElementOperators
 from camber.section.pressure import pressure_from_bed_normal_balance
-from tests.section.laws import every_law
+from tests.laws import every_law
 
 pytestmark = pytest.mark.analytic
 

@@ -2,7 +2,7 @@
 
 Rows 2 and 5 of the validation table of docs/numerics/section.md §5. Bagnold reference:
 docs/references.md, "μ(I), the Bagnold solution and the side-wall problem" (the standard
-steady-uniform μ(I) solution, [R]; its formulas are computed here, in tests/section/laws.py,
+steady-uniform μ(I) solution, [R]; its formulas are computed here, in tests/laws.py,
 independently of camber.flow_rules).
 """
 
@@ -18,7 +18,7 @@ from camber.section import (
     solve_section,
 )
 from tests.convergence import assert_order
-from tests.section.laws import GRAIN_DENSITY, PACKING, bagnold_profile, mu_i_law
+from tests.laws import GRAIN_DENSITY, PACKING, bagnold_profile, mu_i_law
 
 pytestmark = [pytest.mark.analytic, pytest.mark.convergence]
 

@@ -17,7 +17,7 @@ import pytest
 from camber.errors import InputError
 from camber.section import Rectangle, SectionProblem, Semicircle, SolverOptions, solve_section
 from camber.section.primal_dual import consistent_direction, direction_update
-from tests.section.laws import every_law, mu_i_law
+from tests.laws import every_law, mu_i_law
 from tests.section.test_jacobian import _state
 
 pytestmark = pytest.mark.analytic

@@ -16,7 +16,7 @@ from camber.section.discretisation import ElementOperators, effective_viscosity
 from camber.section.geometry import SectionGrid, Semicircle
 from camber.section.linear_algebra import LinearSolver
 from camber.section.pressure import gauss_pressure, lithostatic_pressure
-from tests.section.laws import GRAIN_DENSITY, PACKING, mu_i_law
+from tests.laws import GRAIN_DENSITY, PACKING, mu_i_law
 
 pytestmark = pytest.mark.analytic
 

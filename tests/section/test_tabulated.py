@@ -15,7 +15,7 @@ import xarray as xr
 from camber.cli import main
 from camber.section import Parabola, SectionProblem, SolverOptions, Tabulated, solve_section
 from tests.convergence import assert_order
-from tests.section.laws import GRAIN_DENSITY, PACKING, mu_i_law
+from tests.laws import GRAIN_DENSITY, PACKING, mu_i_law
 from tests.section.test_cli import CONFIG
 
 pytestmark = [pytest.mark.analytic, pytest.mark.convergence, pytest.mark.cli]

@@ -8,33 +8,21 @@ result (to LU round-off, measured ≤ 1e-9 relative) with zero net cross flux.
 import numpy as np
 import pytest
 
-from camber.rheology import (
-    Constant,
-    GranularSecondOrderFluid,
-    LinearInI,
-    MuI,
-    NewtonianFluid,
-    SecondOrderFluid,
-)
+from camber.rheology import Constant, LinearInI
 from camber.section import Parabola, SectionProblem, SolverOptions, solve_section
 from camber.section.secondary import solve_secondary
+from tests.laws import every_law, mu_i_law
 
 pytestmark = pytest.mark.analytic
 
-
-def _granular(n2):
-    return GranularSecondOrderFluid(friction=MuI(0.3819, 0.6435, 0.279), grain_diameter=0.53e-3,
-                                    grain_density=2500.0, shear_rate_regularisation=1e-3,
-                                    first_normal_stress_difference=Constant(-0.1),
-                                    second_normal_stress_difference=n2)
-
-
+EVERY = every_law()
+# each law with whether it is at rest (no secondary flow); the μ(I) laws carry N1 = −0.1
 LAWS = {
-    "newtonian": (NewtonianFluid(viscosity=0.8), True),
-    "second_order_fluid": (SecondOrderFluid(viscosity=0.8, alpha_1=0.01, alpha_2=-0.004), False),
-    "mu_i": (_granular(0.0), True),
-    "granular_constant_N2": (_granular(-0.05), False),
-    "granular_N2_of_I": (_granular(LinearInI(-0.02, -0.05)), False),
+    "newtonian": (EVERY["newtonian"], True),
+    "second_order_fluid": (EVERY["second_order_fluid"], False),
+    "mu_i": (mu_i_law(n1=Constant(-0.1)), True),
+    "granular_constant_N2": (EVERY["granular_second_order"], False),
+    "granular_N2_of_I": (mu_i_law(n1=Constant(-0.1), n2=LinearInI(-0.02, -0.05)), False),
 }
 
 
@@ -63,7 +51,7 @@ def test_odd_cell_counts_are_refused(nz, ny):
     do (one check, :func:`camber.section.secondary.check_even_cells`; nothing is solved)."""
     from camber.errors import InputError
 
-    problem = SectionProblem(Parabola(width=0.1, depth=0.01), _granular(-0.05),
+    problem = SectionProblem(Parabola(width=0.1, depth=0.01), LAWS["granular_constant_N2"][0],
                              slope=np.radians(25.0), density=1500.0)
     base = solve_section(problem, nz=nz, ny=ny, options=SolverOptions(verbose=False))
     expected = "nz: got 31" if nz % 2 else "ny: got 5"

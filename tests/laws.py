@@ -1,4 +1,5 @@
-"""Rheologies and problems shared by the section tests (JFP glass beads, docs/references.md)."""
+"""The JFP glass-bead rheology and the laws built from it, shared by the rheology and section tests
+(docs/references.md)."""
 
 import numpy as np
 
@@ -16,11 +17,12 @@ MU_S, MU_2, I_0 = 0.3819, 0.6435, 0.279
 GRAIN_DIAMETER = 0.53e-3
 GRAIN_DENSITY = 2500.0
 PACKING = 0.6
+JFP = MuI(MU_S, MU_2, I_0)
 
 
 def mu_i_law(delta=1e-3, n1=0.0, n2=0.0):
     """μ(I) (N1 = N2 = 0 by default) as the granular second-order fluid."""
-    return GranularSecondOrderFluid(friction=MuI(MU_S, MU_2, I_0), grain_diameter=GRAIN_DIAMETER,
+    return GranularSecondOrderFluid(friction=JFP, grain_diameter=GRAIN_DIAMETER,
                                     grain_density=GRAIN_DENSITY, shear_rate_regularisation=delta,
                                     first_normal_stress_difference=n1,
                                     second_normal_stress_difference=n2)
