@@ -4,12 +4,12 @@ import numpy as np
 import pytest
 
 from camber.errors import InputError
-from camber.flow_rules import BagnoldFlow, material
+from camber.flow_rules import BagnoldFlow
 from camber.rheology import MuI
+from tests.flow_rules.glass_beads import GLASS
 
 pytestmark = [pytest.mark.analytic, pytest.mark.property]
 
-GLASS = material("glass-beads")
 LAW = GLASS.friction
 
 

@@ -12,11 +12,9 @@ from camber.flow_rules import (
     material,
 )
 from camber.flow_rules.viscosity import gray_edwards_viscosity
+from tests.flow_rules.glass_beads import GLASS, RULE
 
 pytestmark = pytest.mark.analytic
-
-GLASS = material("glass-beads")
-RULE = GLASS.flow_rule
 
 
 def test_roll_wave_reference_state_is_steady_uniform():

@@ -4,18 +4,16 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from camber.flow_rules import DepthAveragedViscosity, material
+from camber.flow_rules import DepthAveragedViscosity
 from camber.flow_rules.viscosity import (
     barker_well_posed,
     derive_lateral_shear_coefficient,
     gray_edwards_viscosity,
     well_posed_inertial_number_range,
 )
+from tests.flow_rules.glass_beads import GLASS, RULE
 
 pytestmark = pytest.mark.analytic
-
-GLASS = material("glass-beads")
-RULE = GLASS.flow_rule
 
 
 def test_lateral_coefficient_equals_gray_edwards_under_the_i0_mapping():
