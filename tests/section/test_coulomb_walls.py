@@ -16,19 +16,18 @@ scaling h ∝ W at fixed θ, μ_w.
 import numpy as np
 import pytest
 
-from camber.section import Rectangle, SectionProblem, SolverOptions, solve_section
-from tests.laws import GRAIN_DENSITY, MU_S, PACKING, mu_i_law
+from camber.section import Rectangle, SectionProblem, solve_section
+from tests.laws import MU_S, mu_i_law
+from tests.section.cases import QUIET, RHO, SLOPE
 
 pytestmark = pytest.mark.analytic
 
-QUIET = SolverOptions(verbose=False)
-SLOPE = np.radians(25)
 
 
 def _solve(width, wall_friction, n):
     h_jfp = width * (np.tan(SLOPE) - MU_S) / wall_friction
     problem = SectionProblem(Rectangle(width, 2.5 * h_jfp, wall_friction=wall_friction),
-                             mu_i_law(), SLOPE, PACKING * GRAIN_DENSITY)
+                             mu_i_law(), SLOPE, RHO)
     return solve_section(problem, *n, QUIET), h_jfp
 
 

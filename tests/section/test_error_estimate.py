@@ -15,13 +15,18 @@ from camber.section import Rectangle, SectionProblem, Semicircle, SolverOptions,
 from camber.section.analytic import newtonian_rectangle, newtonian_rectangle_flux
 from camber.section.error_estimate import SAFETY_FACTOR, richardson_estimate, sequence_estimates
 from camber.section.geometry import Grading
-from tests.laws import GRAIN_DENSITY, PACKING, bagnold_profile, mu_i_law
+from tests.laws import bagnold_profile, mu_i_law
+from tests.section.cases import (
+    GRADED,
+    NEWTONIAN,
+    QUIET,
+    RHO,
+    SINGULAR,
+    SLOPE,
+    newtonian_problem,
+)
 
 ESTIMATE = SolverOptions(verbose=False, error_estimate=True)
-SLOPE = np.radians(25)
-NEWTONIAN = NewtonianFluid(viscosity=1.3)
-MU_I_GRADING = Grading(surface=2.0, walls=2.0, wall_band=0.2)
-SINGULAR_CASE = SectionProblem(Rectangle(0.1, 0.01), mu_i_law(), SLOPE, PACKING * GRAIN_DENSITY)
 
 
 @pytest.mark.analytic
@@ -77,13 +82,13 @@ def _check_bound(estimate, true_error, efficiency=4.0):
 
 
 @pytest.mark.analytic
-@pytest.mark.parametrize("grading", [None, MU_I_GRADING], ids=["uniform", "graded"])
+@pytest.mark.parametrize("grading", [None, GRADED], ids=["uniform", "graded"])
 def test_estimate_bounds_the_true_error_newtonian_rectangle(grading):
     """Newtonian rectangle (Fourier series), 64 × 32 from 16 × 8 and 32 × 16: estimate / true
     error measured 1.25 (flux) and 1.25 (max U) on the uniform grid, 1.27 and 1.25 graded
     (observed orders 2.00 and 1.98)."""
     width, depth = 0.05, 0.02
-    problem = SectionProblem(Rectangle(width, depth), NEWTONIAN, SLOPE, 1000.0)
+    problem = newtonian_problem(Rectangle(width, depth))
     sol = solve_section(problem, 64, 32, ESTIMATE, grading=grading)
     est = sol.discretisation_error
     q = newtonian_rectangle_flux(width, depth, NEWTONIAN.viscosity, problem.forcing)
@@ -100,7 +105,7 @@ def test_estimate_bounds_the_true_error_newtonian_semicircle():
     """Poiseuille half-pipe, 64 × 32 (arc columns): flux Q = π f R⁴/(16 η), max U = f R²/(4 η);
     measured estimate / true error 1.26 (flux) and 1.26 (max U), observed order 1.98."""
     radius = 0.02
-    problem = SectionProblem(Semicircle(radius), NEWTONIAN, SLOPE, 1000.0)
+    problem = newtonian_problem(Semicircle(radius))
     sol = solve_section(problem, 64, 32, ESTIMATE)
     est = sol.discretisation_error
     q = np.pi * problem.forcing * radius**4 / (16 * NEWTONIAN.viscosity)
@@ -116,7 +121,7 @@ def test_estimate_bounds_the_surface_velocity_error_of_bagnold():
     400 × 32 from 100 × 8 and 200 × 16. The walls change U at the centre by far less than the
     discretisation error here; measured estimate / true error 1.31 (observed order 1.92)."""
     h = 5e-3
-    problem = SectionProblem(Rectangle(50 * h, h), mu_i_law(), SLOPE, PACKING * GRAIN_DENSITY)
+    problem = SectionProblem(Rectangle(50 * h, h), mu_i_law(), SLOPE, RHO)
     sol = solve_section(problem, 400, 32, ESTIMATE, grading=Grading(surface=2.0))
     exact = float(bagnold_profile(np.array([h]), h, SLOPE)[0])
     _check_bound(sol.discretisation_error["max_surface_velocity"],
@@ -127,14 +132,14 @@ def test_estimate_bounds_the_surface_velocity_error_of_bagnold():
 def test_estimate_is_stored_in_the_dataset():
     """The Dataset holds the estimates with their order and status, and the max U they refer
     to; the values on the three grids are those of independent solves on those grids."""
-    problem = SectionProblem(Rectangle(0.05, 0.02), NEWTONIAN, SLOPE, 1000.0)
+    problem = newtonian_problem(Rectangle(0.05, 0.02))
     sol = solve_section(problem, 32, 16, ESTIMATE)
     ds = sol.to_dataset()
     flux = ds["flux_error_estimate"]
     assert float(flux.values) == sol.discretisation_error["flux"].error
     assert flux.attrs["units"] == "m3 s-1" and flux.attrs["status"] == "asymptotic"
     assert float(ds["max_surface_velocity"]) == sol.surface_velocity.max()
-    coarse = [solve_section(problem, n, n // 2, SolverOptions(verbose=False)).flux
+    coarse = [solve_section(problem, n, n // 2, QUIET).flux
               for n in (8, 16)]
     np.testing.assert_allclose(flux.attrs["values_on_grids_coarsest_first"],
                                [*coarse, sol.flux], rtol=1e-9)
@@ -143,7 +148,7 @@ def test_estimate_is_stored_in_the_dataset():
 @pytest.mark.unit
 def test_no_estimate_without_three_nested_grids():
     """An odd cell count ends the grid sequence: no estimate, and none in the Dataset."""
-    problem = SectionProblem(Rectangle(0.05, 0.02), NEWTONIAN, SLOPE, 1000.0)
+    problem = newtonian_problem(Rectangle(0.05, 0.02))
     sol = solve_section(problem, 30, 15, ESTIMATE)
     assert sol.discretisation_error is None
     assert "flux_error_estimate" not in sol.to_dataset()
@@ -159,9 +164,9 @@ def test_estimate_bounds_the_true_error_on_the_singular_case():
     difference to the reference plus the reference's own estimate. Measured estimate / true
     error: uniform 320 × 32 (observed orders 1.24 and 1.45) 1.14 (flux) and 1.32 (max U);
     graded 640 × 64 (orders 1.90, 1.97) 1.34 and 1.26."""
-    ref = solve_section(SINGULAR_CASE, 640, 256, ESTIMATE, grading=MU_I_GRADING)
-    for sol in (solve_section(SINGULAR_CASE, 320, 32, ESTIMATE),
-                solve_section(SINGULAR_CASE, 640, 64, ESTIMATE, grading=MU_I_GRADING)):
+    ref = solve_section(SINGULAR, 640, 256, ESTIMATE, grading=GRADED)
+    for sol in (solve_section(SINGULAR, 320, 32, ESTIMATE),
+                solve_section(SINGULAR, 640, 64, ESTIMATE, grading=GRADED)):
         for name, value in (("flux", sol.flux),
                             ("max_surface_velocity", sol.surface_velocity.max())):
             reference = ref.discretisation_error[name]
@@ -193,7 +198,7 @@ def test_command_prints_the_datasets_estimate_and_takes_grading(tmp_path, capsys
     assert re.search(rf"flux {err:.2g} ", line), line
     law = NewtonianFluid(viscosity=1.0)
     problem = SectionProblem(Rectangle(0.05, 0.01), law, SLOPE, 1000.0)
-    sol = solve_section(problem, 32, 16, ESTIMATE, grading=MU_I_GRADING)
+    sol = solve_section(problem, 32, 16, ESTIMATE, grading=GRADED)
     assert err == pytest.approx(sol.discretisation_error["flux"].error, rel=1e-9)
     cfg.write_text(text.replace('"surface_and_walls"', '"walls"'))
     assert main(["section", str(cfg), "--out", str(tmp_path / "t.nc"), "--quiet"]) == 2

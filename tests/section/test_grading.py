@@ -14,24 +14,11 @@ import numpy as np
 import pytest
 
 from camber.errors import InputError
-from camber.rheology import NewtonianFluid
-from camber.section import (
-    Rectangle,
-    SectionGrid,
-    SectionProblem,
-    Semicircle,
-    SolverOptions,
-    solve_section,
-)
+from camber.section import Rectangle, SectionGrid, Semicircle, solve_section
 from camber.section.analytic import newtonian_rectangle, newtonian_rectangle_flux
 from camber.section.geometry import Grading
 from tests.convergence import assert_order, local_orders
-from tests.laws import GRAIN_DENSITY, PACKING, mu_i_law
-
-QUIET = SolverOptions(verbose=False)
-GRADED = Grading(surface=2.0, walls=2.0, wall_band=0.2)
-SLOPE = np.radians(25)
-SINGULAR = SectionProblem(Rectangle(0.1, 0.01), mu_i_law(), SLOPE, PACKING * GRAIN_DENSITY)
+from tests.section.cases import GRADED, NEWTONIAN, QUIET, SINGULAR, newtonian_problem
 
 
 @pytest.mark.analytic
@@ -91,10 +78,10 @@ def test_graded_semicircle_keeps_its_bed_nodes_on_the_arc():
 def test_graded_newtonian_rectangle_is_second_order():
     """A smooth case stays at the scheme's order 2 on the graded grid (Fourier series; flux and
     max U errors over 16 × 8 … 128 × 64 fitted within 0.15 of 2)."""
-    width, depth, law = 0.05, 0.02, NewtonianFluid(viscosity=1.3)
-    problem = SectionProblem(Rectangle(width, depth), law, SLOPE, 1000.0)
-    q = newtonian_rectangle_flux(width, depth, law.viscosity, problem.forcing)
-    u = float(newtonian_rectangle(depth, 0.0, width, depth, law.viscosity, problem.forcing))
+    width, depth = 0.05, 0.02
+    problem = newtonian_problem(Rectangle(width, depth))
+    q = newtonian_rectangle_flux(width, depth, NEWTONIAN.viscosity, problem.forcing)
+    u = float(newtonian_rectangle(depth, 0.0, width, depth, NEWTONIAN.viscosity, problem.forcing))
     sizes, eq, eu = [], [], []
     for n in (8, 16, 32, 64):
         sol = solve_section(problem, 2 * n, n, QUIET, grading=GRADED)

@@ -9,22 +9,12 @@ independently of camber.flow_rules).
 import numpy as np
 import pytest
 
-from camber.section import (
-    Parabola,
-    Rectangle,
-    SectionProblem,
-    Semicircle,
-    SolverOptions,
-    solve_section,
-)
+from camber.section import Parabola, Rectangle, SectionProblem, Semicircle, solve_section
 from tests.convergence import assert_order
-from tests.laws import GRAIN_DENSITY, PACKING, bagnold_profile, mu_i_law
+from tests.laws import bagnold_profile, mu_i_law
+from tests.section.cases import QUIET, RHO, SLOPE
 
 pytestmark = [pytest.mark.analytic, pytest.mark.convergence]
-
-QUIET = SolverOptions(verbose=False)
-SLOPE = np.radians(25)
-RHO = PACKING * GRAIN_DENSITY
 
 
 def test_wide_rectangle_centre_is_bagnold():

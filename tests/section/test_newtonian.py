@@ -11,15 +11,7 @@ observed order over 4 grids must lie within 0.2 of it.
 import numpy as np
 import pytest
 
-from camber.rheology import NewtonianFluid
-from camber.section import (
-    Rectangle,
-    SectionGrid,
-    SectionProblem,
-    Semicircle,
-    SolverOptions,
-    solve_section,
-)
+from camber.section import Rectangle, SectionGrid, Semicircle, solve_section
 from camber.section.analytic import (
     newtonian_rectangle,
     newtonian_rectangle_flux,
@@ -27,29 +19,27 @@ from camber.section.analytic import (
 )
 from camber.section.solver import solve_on_grid
 from tests.convergence import assert_order
+from tests.section.cases import NEWTONIAN, QUIET, newtonian_problem
 
 pytestmark = [pytest.mark.analytic, pytest.mark.convergence]
 
-QUIET = SolverOptions(verbose=False)
-LAW = NewtonianFluid(viscosity=1.3)
-SLOPE = np.radians(25)
-DENSITY = 1000.0
 DECLARED_ORDER = 2.0
 
 
 def test_rectangle_matches_fourier_series_at_second_order():
     width, depth = 0.05, 0.02
-    problem = SectionProblem(Rectangle(width, depth), LAW, SLOPE, DENSITY)
+    problem = newtonian_problem(Rectangle(width, depth))
     sizes, max_err, flux_err, surf_err = [], [], [], []
     for n in (8, 16, 32, 64):
         sol = solve_section(problem, nz=2 * n, ny=n, options=QUIET)
         g = sol.grid
-        exact = newtonian_rectangle(g.y - 0.0, g.z, width, depth, LAW.viscosity, problem.forcing)
+        exact = newtonian_rectangle(g.y - 0.0, g.z, width, depth, NEWTONIAN.viscosity,
+                                    problem.forcing)
         scale = exact.max()
         sizes.append(n)
         max_err.append(np.abs(sol.velocity - exact).max() / scale)
         surf_err.append(np.abs(sol.surface_velocity - exact[0]).max() / scale)
-        q = newtonian_rectangle_flux(width, depth, LAW.viscosity, problem.forcing)
+        q = newtonian_rectangle_flux(width, depth, NEWTONIAN.viscosity, problem.forcing)
         flux_err.append(abs(sol.flux - q) / q)
     for errors in (max_err, surf_err, flux_err):
         assert_order(sizes, errors, DECLARED_ORDER)
@@ -58,15 +48,15 @@ def test_rectangle_matches_fourier_series_at_second_order():
 
 def test_semicircle_matches_poiseuille_at_second_order():
     radius = 0.02
-    problem = SectionProblem(Semicircle(radius), LAW, SLOPE, DENSITY)
+    problem = newtonian_problem(Semicircle(radius))
     sizes, max_err, flux_err = [], [], []
     for n in (8, 16, 32, 64):
         sol = solve_section(problem, nz=2 * n, ny=n, options=QUIET)
         g = sol.grid
-        exact = newtonian_semicircle(g.y, g.z, radius, LAW.viscosity, problem.forcing)
+        exact = newtonian_semicircle(g.y, g.z, radius, NEWTONIAN.viscosity, problem.forcing)
         sizes.append(n)
         max_err.append(np.abs(sol.velocity - exact).max() / exact.max())
-        q = np.pi * problem.forcing * radius**4 / (16 * LAW.viscosity)  # half the pipe flux
+        q = np.pi * problem.forcing * radius**4 / (16 * NEWTONIAN.viscosity)  # half the pipe flux
         flux_err.append(abs(sol.flux - q) / q)
     for errors in (max_err, flux_err):
         assert_order(sizes, errors, DECLARED_ORDER)
@@ -76,7 +66,7 @@ def test_semicircle_matches_poiseuille_at_second_order():
                          ids=["rectangle", "semicircle"])
 def test_linear_law_converges_in_one_newton_step(shape):
     """For a Newtonian fluid the residual is linear in u: one Newton step solves it exactly."""
-    problem = SectionProblem(shape, LAW, SLOPE, DENSITY)
+    problem = newtonian_problem(shape)
     grid = SectionGrid.build(shape, 24, 12)
     state = solve_on_grid(problem, grid, np.zeros(grid.unknown_count), QUIET)
     assert len(state.steps) == 1 and state.steps[0].step_length == 1.0

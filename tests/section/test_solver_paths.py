@@ -16,12 +16,11 @@ from camber.section.discretisation import ElementOperators, effective_viscosity
 from camber.section.geometry import SectionGrid, Semicircle
 from camber.section.linear_algebra import LinearSolver
 from camber.section.pressure import gauss_pressure, lithostatic_pressure
-from tests.laws import GRAIN_DENSITY, PACKING, mu_i_law
+from tests.laws import mu_i_law
+from tests.section.cases import RHO, SLOPE
 
 pytestmark = pytest.mark.analytic
 
-SLOPE = np.radians(25)
-RHO = PACKING * GRAIN_DENSITY
 
 
 def _problem(shape=None):

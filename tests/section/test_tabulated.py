@@ -13,16 +13,14 @@ import pytest
 import xarray as xr
 
 from camber.cli import main
-from camber.section import Parabola, SectionProblem, SolverOptions, Tabulated, solve_section
+from camber.section import Parabola, SectionProblem, Tabulated, solve_section
 from tests.convergence import assert_order
-from tests.laws import GRAIN_DENSITY, PACKING, mu_i_law
+from tests.laws import mu_i_law
+from tests.section.cases import QUIET, RHO, SLOPE
 from tests.section.test_cli import CONFIG
 
 pytestmark = [pytest.mark.analytic, pytest.mark.convergence, pytest.mark.cli]
 
-QUIET = SolverOptions(verbose=False)
-SLOPE = np.radians(25)
-RHO = PACKING * GRAIN_DENSITY
 WIDTH, DEPTH = 0.05, 0.01
 
 
