@@ -14,6 +14,7 @@ from hypothesis import strategies as st
 from camber.cli import main
 from camber.errors import InputError
 from camber.io.profiles import parse_profiles_csv, read_profiles, read_profiles_bytes
+from tests.refusals import refused
 
 pytestmark = [pytest.mark.cli, pytest.mark.property]
 
@@ -61,9 +62,8 @@ def test_corpus_is_complete():
 @pytest.mark.parametrize("name", sorted(EXPECTED))
 def test_reader_rejects(name):
     field, fragment = EXPECTED[name]
-    with pytest.raises(InputError) as info:
+    with refused(field) as info:
         read_profiles(BAD / name)
-    assert info.value.field == field
     assert fragment in str(info.value)
     assert name in str(info.value)  # the error says which file
 

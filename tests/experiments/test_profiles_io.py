@@ -14,6 +14,7 @@ from camber.io.profiles import (
     write_profiles_csv,
     write_profiles_netcdf,
 )
+from tests.refusals import refused
 
 pytestmark = pytest.mark.analytic
 
@@ -140,9 +141,8 @@ def test_bad_netcdf_is_rejected(change, field, tmp_path):
     ds = parse_profiles_csv(SMALL)
     ds["run"] = ("point", ds["run"].values.astype(str))
     bad = change(ds)
-    with pytest.raises(InputError) as info:
+    with refused(field):
         read_profiles(_netcdf(bad, tmp_path / "bad.nc"))
-    assert info.value.field == field
 
 
 def test_generator_script_reproduces_the_bundled_file_byte_for_byte(tmp_path):

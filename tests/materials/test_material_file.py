@@ -18,6 +18,7 @@ from camber.materials import (
     read_material,
 )
 from camber.rheology import LinearInI, MuI, Saturating
+from tests.refusals import refused
 
 pytestmark = pytest.mark.unit
 
@@ -159,10 +160,9 @@ def _set(path, value):
 ])
 def test_every_check_names_the_file_and_the_field(tmp_path, change, field, allowed):
     path = _write(tmp_path, change(copy.deepcopy(_data())))
-    with pytest.raises(InputError) as info:
+    with refused(field, allowed) as info:
         read_material(path)
-    assert info.value.field == field and info.value.where == "m.toml"
-    assert allowed in info.value.allowed
+    assert info.value.where == "m.toml"
     assert "\n" not in str(info.value)
 
 
@@ -177,10 +177,8 @@ def test_n2_reaching_one_on_the_unit_interval_is_refused(tmp_path, law):
     data["second_normal_stress_difference"] = {
         k: (v if k == "law" else {"value": v, "provenance": "assumed", "reference": "t"})
         for k, v in law.items()}
-    with pytest.raises(InputError) as info:
+    with refused("second_normal_stress_difference", "N2 < 1 at every 0 <= I <= 1"):
         read_material(_write(tmp_path, data))
-    assert info.value.field == "second_normal_stress_difference"
-    assert "N2 < 1 at every 0 <= I <= 1" in info.value.allowed
 
 
 def test_unknown_names_and_missing_files():

@@ -11,6 +11,7 @@ from camber.cli import main
 from camber.errors import InputError
 from camber.models import MODELS, Model, get_model
 from camber.sweeps import get_model as get_sweep_model
+from tests.refusals import refused
 
 pytestmark = pytest.mark.analytic  # the contract equals the library calls exactly (==)
 
@@ -82,15 +83,12 @@ def test_section_chain_is_the_library_call():
 
 def test_errors_name_the_field_or_the_callers_name():
     model = get_model("channel")
-    with pytest.raises(InputError) as info:
+    with refused("mass_flux", "bare number"):
         model.build({**CHANNEL, "mass_flux": "75"})
-    assert info.value.field == "mass_flux" and "bare number" in info.value.allowed
-    with pytest.raises(InputError) as info:
+    with refused("--flux"):
         model.build({**CHANNEL, "mass_flux": "-1 g/s"}, names={"flux": "--flux"})
-    assert info.value.field == "--flux"
-    with pytest.raises(InputError) as info:
+    with refused("colour"):
         model.build({**CHANNEL, "colour": "red"})
-    assert info.value.field == "colour"
 
 
 def test_section_takes_a_material_for_its_granular_keys():
@@ -135,6 +133,5 @@ def test_channel_command_takes_a_material_file(tmp_path, capsys):
 def test_the_quantity_parser_is_strict(text):
     from camber.units import parse_quantity
 
-    with pytest.raises(InputError) as info:
+    with refused("--slope"):
         parse_quantity(text, "--slope", "m")
-    assert info.value.field == "--slope"

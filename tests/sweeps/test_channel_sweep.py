@@ -6,6 +6,7 @@ import pytest
 from camber.errors import InputError
 from camber.sweeps import parse_spec, run_sweep
 from camber.sweeps.models.channel import MODEL
+from tests.refusals import refused
 
 # one shared Dask cluster per test process; with `pytest -n 2 --dist loadgroup` one in all
 pytestmark = [pytest.mark.analytic, pytest.mark.xdist_group("sweeps-dask-cluster")]
@@ -44,6 +45,5 @@ def test_channel_sweep_equals_serial_loop_and_records_impossible_slopes(dask_cli
 
 
 def test_unknown_material_is_a_spec_error():
-    with pytest.raises(InputError) as info:
+    with refused("base.material"):
         parse_spec(SPEC.replace('material = "glass-beads"', 'material = "sand-ish"'))
-    assert info.value.field == "base.material"

@@ -5,6 +5,7 @@ import pytest
 
 from camber.errors import InputError
 from camber.sweeps import parse_spec
+from tests.refusals import refused
 
 pytestmark = pytest.mark.unit
 
@@ -84,10 +85,8 @@ def test_case_identity_depends_on_values_not_on_how_they_are_written():
     ('wibble = 1', "wibble", "top-level keys"),
 ])
 def test_validation_errors_name_the_field(text, field, allowed):
-    with pytest.raises(InputError) as info:
+    with refused(field, allowed):
         spec(text)
-    assert info.value.field == field
-    assert allowed in info.value.allowed
 
 
 def test_unknown_model_and_bad_toml():

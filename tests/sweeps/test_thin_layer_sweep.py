@@ -11,6 +11,7 @@ import pytest
 from camber.errors import InputError
 from camber.sweeps import parse_spec, run_sweep
 from camber.sweeps.models.thin_layer import BENCHMARK_BASE, MODEL
+from tests.refusals import refused
 
 # one shared Dask cluster per test process; with `pytest -n 2 --dist loadgroup` one in all
 pytestmark = [pytest.mark.analytic, pytest.mark.xdist_group("sweeps-dask-cluster")]
@@ -89,13 +90,11 @@ def test_spec_with_a_range_over_alpha_is_accepted():
      "[length]"),
 ])
 def test_thin_layer_config_errors(text, field, allowed):
-    with pytest.raises(InputError) as info:
+    with refused(field, allowed):
         parse_spec(f'model = "thin-layer"\n[base]\n{BENCHMARK_BASE}\n' + text)
-    assert info.value.field == field
-    assert allowed in info.value.allowed
 
 
 def test_missing_field_is_named():
-    with pytest.raises(InputError) as info:
+    with refused("base.slope") as info:
         parse_spec('model = "thin-layer"\n[base]\nn2 = -0.1\nalpha = 1.0')
-    assert info.value.field == "base.slope" and info.value.value is None
+    assert info.value.value is None
