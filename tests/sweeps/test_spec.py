@@ -89,10 +89,11 @@ def test_validation_errors_name_the_field(text, field, allowed):
         spec(text)
 
 
-def test_unknown_model_and_bad_toml():
-    with pytest.raises(InputError, match="model: got 'nope'"):
-        parse_spec('model = "nope"')
-    with pytest.raises(InputError, match="valid TOML"):
-        parse_spec('model = "thin-layer"\n[sweep\n')
-    with pytest.raises(InputError, match="model: got None"):
-        parse_spec('[base]\n')
+@pytest.mark.parametrize("text, match", [
+    ('model = "nope"', "model: got 'nope'"),
+    ('model = "thin-layer"\n[sweep\n', "valid TOML"),
+    ('[base]\n', "model: got None"),
+], ids=["unknown_model", "bad_toml", "no_model"])
+def test_unknown_model_and_bad_toml(text, match):
+    with pytest.raises(InputError, match=match):
+        parse_spec(text)
