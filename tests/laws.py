@@ -1,5 +1,5 @@
-"""The JFP glass-bead rheology and the laws built from it, shared by the rheology and section tests
-(docs/references.md)."""
+"""The JFP glass-bead rheology and the laws built from it (docs/references.md), shared by the
+rheology, section and section_secondary tests."""
 
 import numpy as np
 

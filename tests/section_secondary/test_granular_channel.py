@@ -10,23 +10,17 @@ with central downwelling [not seen in full text]. N2 = 0: the rectilinear cross-
 import numpy as np
 import pytest
 
-from camber.rheology import GranularSecondOrderFluid, MuI
 from camber.section import Parabola, SectionProblem, SolverOptions, solve_section
 from camber.section.secondary import solve_secondary
+from tests.laws import mu_i_law
 
 pytestmark = pytest.mark.analytic
 
 WIDTH, DEPTH = 0.4, 0.01
 
 
-def _law(n2):
-    return GranularSecondOrderFluid(friction=MuI(0.3819, 0.6435, 0.279), grain_diameter=0.53e-3,
-                                    grain_density=2500.0, shear_rate_regularisation=1e-3,
-                                    second_normal_stress_difference=n2)
-
-
 def _solve(n2, nz=128, ny=16, width=WIDTH):
-    problem = SectionProblem(Parabola(width=width, depth=DEPTH), _law(n2),
+    problem = SectionProblem(Parabola(width=width, depth=DEPTH), mu_i_law(n2=n2),
                              slope=np.radians(25.0), density=1500.0)
     base = solve_section(problem, nz=nz, ny=ny, options=SolverOptions(verbose=False))
     return base, solve_secondary(base)

@@ -30,7 +30,7 @@ import pytest
 import sympy as sp
 
 from camber.errors import InputError
-from camber.rheology import GranularSecondOrderFluid, LinearInI, MuI
+from camber.rheology import LinearInI
 from camber.section import Parabola, SectionProblem, SolverOptions, solve_section
 from camber.section.secondary import solve_secondary
 from camber.section.shallow_limit import predict_shallow_limit, shallow_limit_errors
@@ -39,6 +39,7 @@ from camber.symbolic import curved_bed as cb
 from camber.symbolic.lambdified import height_exponent_power_law
 from camber.symbolic.symbols import F0, M1, N2, U, Z, alpha, g_y, m, u, y
 from tests.convergence import assert_order, local_orders, observed_order
+from tests.laws import mu_i_law
 
 pytestmark = [pytest.mark.analytic, pytest.mark.convergence]
 
@@ -48,16 +49,10 @@ RATIOS = (20, 40, 80)
 KEYS = ("surface_velocity", "surface_elevation", "surface_cross_velocity")
 
 
-def _law(n2=-0.1):
-    return GranularSecondOrderFluid(friction=MuI(0.3819, 0.6435, 0.279), grain_diameter=0.53e-3,
-                                    grain_density=2500.0, shear_rate_regularisation=1e-3,
-                                    second_normal_stress_difference=n2)
-
-
 @cache
 def _base(ratio, nz, ny, n2=-0.1):
-    problem = SectionProblem(Parabola(width=ratio * DEPTH, depth=DEPTH), _law(n2), slope=SLOPE,
-                             density=1500.0)
+    problem = SectionProblem(Parabola(width=ratio * DEPTH, depth=DEPTH), mu_i_law(n2=n2),
+                             slope=SLOPE, density=1500.0)
     return solve_section(problem, nz=nz, ny=ny, options=SolverOptions(verbose=False))
 
 
@@ -238,9 +233,7 @@ def test_prediction_refuses_bad_input():
     for bad in (0.0, 1.5, float("nan")):
         with pytest.raises(InputError, match="central_fraction"):
             predict_shallow_limit(base, central_fraction=bad)
-    law = GranularSecondOrderFluid(friction=MuI(0.3819, 0.6435, 0.279), grain_diameter=0.53e-3,
-                                   grain_density=2500.0, shear_rate_regularisation=1e-3,
-                                   second_normal_stress_difference=LinearInI(-0.1, -0.01))
+    law = mu_i_law(n2=LinearInI(-0.1, -0.01))
     problem = SectionProblem(Parabola(width=0.2, depth=DEPTH), law, slope=SLOPE, density=1500.0)
     varying = solve_section(problem, nz=16, ny=4, options=SolverOptions(verbose=False))
     with pytest.raises(InputError, match="second_normal_stress_difference") as info:

@@ -16,10 +16,10 @@ slower on the coarser one.
 import numpy as np
 import pytest
 
-from camber.rheology import GranularSecondOrderFluid, MuI
 from camber.section import Rectangle, SectionProblem, SolverOptions, solve_section
 from camber.section.secondary import solve_secondary
 from tests.convergence import assert_order
+from tests.laws import mu_i_law
 
 pytestmark = pytest.mark.convergence
 
@@ -29,9 +29,7 @@ def _cell_max(nodal):
 
 
 def _static_fraction(delta):
-    law = GranularSecondOrderFluid(friction=MuI(0.3819, 0.6435, 0.279), grain_diameter=0.53e-3,
-                                   grain_density=2500.0, shear_rate_regularisation=delta,
-                                   second_normal_stress_difference=-0.1)
+    law = mu_i_law(delta=delta, n2=-0.1)
     problem = SectionProblem(Rectangle(width=0.05, depth=0.01), law, slope=np.radians(22.0),
                              density=1500.0)
     base = solve_section(problem, 64, 32, SolverOptions(verbose=False))
