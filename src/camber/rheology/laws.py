@@ -234,6 +234,31 @@ class GranularSecondOrderFluid(_KinematicsMixin):
         )
 
 
+    def viscometric_pressure_derivative(self, shear_rate: Any, pressure: Any) -> Viscometric:
+        """∂/∂p of :meth:`viscometric` at fixed γ̇ (dimensionless).
+
+        Each viscometric stress is p c(I) with I = d γ̇_δ (ρ_s/p)^½, so ∂(p c)/∂p = c − ½ I c'(I)
+        (c = μ, N1, N2). Where p = 0 the coefficients are taken at I = 0 (as in
+        :meth:`coefficients`).
+        """
+        g = np.asarray(shear_rate, dtype=float)
+        p = np.asarray(pressure, dtype=float)
+        if self.shear_rate_regularisation:
+            g = np.sqrt(g**2 + self.shear_rate_regularisation**2)
+        mu, n1, n2 = self.coefficients(g, p)
+        if not self.depends_on_inertial_number:
+            shape = np.broadcast_shapes(g.shape, p.shape)
+            return Viscometric(*(np.broadcast_to(np.asarray(c, dtype=float), shape).copy()
+                                 for c in (mu, n1, n2)))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            i = np.where(p > 0, self.grain_diameter * g / np.sqrt(np.where(p > 0, p, 1.0)
+                                                                 / self.grain_density), 0.0)
+        half_i = 0.5 * i
+        return Viscometric(mu - half_i * self.friction.derivative(i),
+                           n1 - half_i * self.first_normal_stress_difference.derivative(i),
+                           n2 - half_i * self.second_normal_stress_difference.derivative(i))
+
+
 def _finite(name: str, value: float) -> float:
     if not np.isfinite(value):
         raise InputError(name, value, "a finite number")
@@ -278,6 +303,12 @@ class SecondOrderFluid(_KinematicsMixin):
         g = np.asarray(shear_rate, dtype=float)
         return Viscometric(self.viscosity * np.ones_like(g), -4 * self.alpha_2 * g,
                            2 * (self.alpha_1 + 2 * self.alpha_2) * g)
+
+    def viscometric_pressure_derivative(self, shear_rate: Any, pressure: Any = 0.0
+                                        ) -> Viscometric:
+        """∂/∂p of :meth:`viscometric` at fixed γ̇: 0 (the stresses do not depend on P)."""
+        zero = np.zeros(np.broadcast_shapes(np.shape(shear_rate), np.shape(pressure)))
+        return Viscometric(zero, zero, zero)
 
 
 @dataclass(frozen=True)

@@ -34,6 +34,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from camber.section.geometry import SectionGrid
+from camber.section.pressure import pressure_sensitivity, viscometric_pressure_derivative
 
 __all__ = ["ElementOperators", "effective_viscosity"]
 
@@ -274,7 +275,8 @@ class ElementOperators:
                  wall_pressure: np.ndarray | None = None, wall_friction: float = 0.0,
                  slip_regularisation: float = 1.0, jacobian: bool = True,
                  picard: bool = False, gradient: tuple | None = None,
-                 direction: tuple | None = None, shear_stress: np.ndarray | None = None):
+                 direction: tuple | None = None, shear_stress: np.ndarray | None = None,
+                 pressure_tangent: bool = False):
         """Residual R (N) and, if asked, the Jacobian K (CSR, N m⁻¹ per unit length).
 
         ``pressure`` is p at the Gauss points (Pa, (e, q)); ``forcing`` f = ρ g sin θ (Pa m⁻¹).
@@ -285,7 +287,10 @@ class ElementOperators:
         primal–dual tangent K^pd of the module docstring (not symmetric unless
         w = ∇u/γ̇_δ). The residual does not depend on it. ``shear_stress``: τ(γ̇, p) at the
         Gauss points if already computed
-        (:func:`camber.section.pressure.pressure_and_shear_stress`).
+        (:func:`camber.section.pressure.pressure_and_shear_stress`). ``pressure_tangent``:
+        K is the derivative of R(u, p(u)) with p from the bed-normal balance, i.e. D gains
+        (∂η/∂p) ∇u (∂p/∂∇u)ᵀ (:func:`camber.section.pressure.pressure_sensitivity`; not
+        symmetric; nothing is added for a law with N2 ≡ 0); else K is the tangent at fixed p.
 
         The element matrices are K_e,ab = Σ_q w_q |J| ∇N_a·D_q ∇N_b with the 2 × 2 tangent
         D = η 1 + κ ∇u ∇uᵀ, built from elementwise products, one Gauss point at a time (no
@@ -296,6 +301,9 @@ class ElementOperators:
         rate = np.sqrt(gz**2 + gy**2)
         eta, kappa = effective_viscosity(law, rate, pressure, with_derivative=jacobian,
                                          shear_stress=shear_stress)
+        sensitivity = None
+        if jacobian and pressure_tangent and not picard:
+            sensitivity = self._pressure_terms(law, gz, gy, rate, pressure)
         # (q, e) / (q, a, e) layout: contiguous in e (views when the inputs came from gradient())
         gz, gy = gz.T, gy.T
         weta = (self.weight * eta).T
@@ -326,6 +334,11 @@ class ElementOperators:
                     wk = wkappa[q] * (gz[q] * nz_ + gy[q] * ny_)
                     az = weta[q] * nz_ + vz[q] * wk
                     ay = weta[q] * ny_ + vy[q] * wk
+                if sensitivity is not None:
+                    # + (∂η/∂p) ∇u (∂p/∂∇u · ∇N_b)
+                    wp = sensitivity[0][q] * nz_ + sensitivity[1][q] * ny_
+                    az = az + gz[q] * wp
+                    ay = ay + gy[q] * wp
                 ke += nz_[:, None] * az[None, :]
                 ke += ny_[:, None] * ay[None, :]
             data = np.bincount(self.scatter, weights=ke.reshape(-1),
@@ -341,6 +354,21 @@ class ElementOperators:
                 k.data += np.bincount(self.wall["matrix_position"], weights=kw,
                                       minlength=k.nnz)
         return residual, k
+
+    def _pressure_terms(self, law, gz, gy, rate, pressure):
+        """w (∂η/∂p) ∂p/∂u_z and w (∂η/∂p) ∂p/∂u_y at the Gauss points, (q, e) each, or None
+        for a law with N2 ≡ 0 (η = τ/γ̇_δ, ∂η/∂p = (∂τ/∂p)/γ̇_δ)."""
+        sens = pressure_sensitivity(law, gz, gy, pressure)
+        if sens is None:
+            return None
+        delta = float(getattr(law, "shear_rate_regularisation", None) or 0.0)
+        g_delta = np.sqrt(rate**2 + delta**2)
+        dtau_dp = np.asarray(viscometric_pressure_derivative(law, rate, pressure).shear_stress,
+                             dtype=float)
+        positive = g_delta > 0
+        eta_p = np.where(positive, dtau_dp / np.where(positive, g_delta, 1.0), 0.0)
+        scale = self.weight * eta_p
+        return (scale * sens[0]).T, (scale * sens[1]).T
 
     def _scatter_vector(self, element_vector: np.ndarray) -> np.ndarray:
         """Σ over elements of an (e, a) array into the free nodes (Dirichlet entries dropped)."""

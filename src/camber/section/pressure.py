@@ -25,7 +25,7 @@ from camber.errors import ConvergenceError
 
 __all__ = ["pressure_from_bed_normal_balance", "pressure_and_shear_stress",
            "bed_normal_direction_squared", "lithostatic_pressure", "wall_lithostatic_pressure",
-           "gauss_pressure"]
+           "gauss_pressure", "pressure_sensitivity", "viscometric_pressure_derivative"]
 
 
 def bed_normal_direction_squared(law: Any, grad_z: np.ndarray, grad_y: np.ndarray) -> np.ndarray:
@@ -79,6 +79,59 @@ def pressure_and_shear_stress(law: Any, grad_z: np.ndarray, grad_y: np.ndarray,
             return p, (np.asarray(visc.shear_stress, dtype=float) if same else None)
     raise ConvergenceError("bed-normal pressure fixed point", max_iterations, change / scale,
                            tolerance, "is |N2| n_y^2 < 1 for this law?")
+
+
+def viscometric_pressure_derivative(law: Any, shear_rate: np.ndarray, pressure: np.ndarray):
+    """∂/∂p of ``law.viscometric`` at fixed γ̇ (dimensionless): the law's own
+    ``viscometric_pressure_derivative`` if it has one, else a central difference in p with a
+    relative step of 10⁻⁶ (truncation O(10⁻¹²) relative for a smooth law)."""
+    own = getattr(law, "viscometric_pressure_derivative", None)
+    if own is not None:
+        return own(shear_rate, pressure)
+    from camber.rheology import Viscometric
+
+    h = 1e-6 * np.maximum(np.abs(pressure), 1e-300)
+    up, down = law.viscometric(shear_rate, pressure + h), law.viscometric(shear_rate, pressure - h)
+    return Viscometric(*((np.asarray(a, dtype=float) - np.asarray(b, dtype=float)) / (2 * h)
+                         for a, b in zip(up, down, strict=True)))
+
+
+def pressure_sensitivity(law: Any, grad_z: np.ndarray, grad_y: np.ndarray,
+                         pressure: np.ndarray):
+    """(∂p/∂u_z, ∂p/∂u_y) (Pa s) of the pointwise balance p − n_y² N2p(γ̇, p) = P_lith, or None
+    where the law has N2p ≡ 0 at these points (then p = P_lith does not depend on ∇u).
+
+    Differentiating the balance at fixed P_lith,
+
+        dp (1 − n_y² ∂N2p/∂p) = n_y² (∂N2p/∂γ̇) dγ̇ + N2p d(n_y²),
+        dγ̇ = ∇u·d∇u/γ̇,   n_y² = u_y²/S,  S = γ̇² + δ²,
+        ∂(n_y²)/∂u_z = −2 u_y² u_z/S²,   ∂(n_y²)/∂u_y = 2 u_y (u_z² + δ²)/S².
+
+    The Newton tangent of the down-slope residual gains ∂η/∂p ∇u (∂p/∂∇u)ᵀ from it
+    (:meth:`camber.section.discretisation.ElementOperators.assemble`).
+    """
+    gz = np.asarray(grad_z, dtype=float)
+    gy = np.asarray(grad_y, dtype=float)
+    rate = np.sqrt(gz**2 + gy**2)
+    n2p = np.asarray(law.viscometric(rate, pressure).second_normal_stress_difference,
+                     dtype=float)
+    if not np.any(n2p):
+        return None
+    delta = float(getattr(law, "shear_rate_regularisation", None) or 0.0)
+    dn2_drate = np.asarray(law.viscometric_derivative(rate, pressure)
+                           .second_normal_stress_difference, dtype=float)
+    dn2_dp = np.asarray(viscometric_pressure_derivative(law, rate, pressure)
+                        .second_normal_stress_difference, dtype=float)
+    s = gz**2 + gy**2 + delta**2
+    positive = s > 0
+    s_safe = np.where(positive, s, 1.0)
+    ny2 = np.where(positive, gy**2 / s_safe, 0.0)
+    dny2_dz = np.where(positive, -2 * gy**2 * gz / s_safe**2, 0.0)
+    dny2_dy = np.where(positive, 2 * gy * (gz**2 + delta**2) / s_safe**2, 0.0)
+    sheared = rate > 0
+    along = np.where(sheared, ny2 * dn2_drate / np.where(sheared, rate, 1.0), 0.0)
+    c = 1.0 / (1.0 - ny2 * dn2_dp)
+    return c * (along * gz + n2p * dny2_dz), c * (along * gy + n2p * dny2_dy)
 
 
 def lithostatic_pressure(problem: Any, ops: Any) -> np.ndarray:

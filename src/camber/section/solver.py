@@ -12,9 +12,10 @@ Algorithm
    problem starts from the linear solution with a reference viscosity
    η_ref = τ(γ̇_ref, p_ref)/γ̇_ref (γ̇_ref = sqrt(g/D), p_ref = ρ g cos θ D/2), every finer one
    from the bilinear interpolation of the coarser solution.
-2. On each grid, Newton: K δu = −R with the exact Jacobian K (at fixed p; p is re-evaluated from
-   u at every iterate, so the iteration is exact Newton whenever N2 ≡ 0 and converges linearly at
-   a rate O(N2) otherwise), backtracking line search on |R|, stop at |R|/|F| <= tolerance
+2. On each grid, Newton: K δu = −R with the exact Jacobian K of R(u, p(u)), p re-evaluated from
+   u by the bed-normal balance at every iterate and its sensitivity ∂p/∂∇u in K
+   (:func:`camber.section.pressure.pressure_sensitivity`; it vanishes when N2 ≡ 0, and makes
+   K non-symmetric otherwise), backtracking line search on |R|, stop at |R|/|F| <= tolerance
    (F the load vector). By default (``newton="primal_dual"``) K is the primal–dual tangent
    (:mod:`camber.section.primal_dual`): Newton on u and the flux direction w together, which
    removes the stall of the primal Newton at the wall–surface corner. The line searches are
@@ -189,7 +190,8 @@ def solve_on_grid(problem: SectionProblem, grid: SectionGrid, u_start: np.ndarra
                 found = (1.0, *trial)
         if found is None:
             kind_step = "newton"
-            _, k = ops.assemble(problem.law, u, p, f, gradient=grad, direction=w, **common)
+            _, k = ops.assemble(problem.law, u, p, f, gradient=grad, direction=w,
+                                pressure_tangent=True, **common)
             if w is not None and kind == "amg":
                 k = 0.5 * (k + k.T)  # CG needs a symmetric matrix: the symmetric part of K^pd
             du, more = linear(k, -r, rel)
