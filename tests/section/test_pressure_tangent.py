@@ -19,7 +19,7 @@ from camber.section.pressure import (
     pressure_sensitivity,
     viscometric_pressure_derivative,
 )
-from tests.section.laws import every_law
+from tests.laws import every_law
 
 pytestmark = pytest.mark.analytic
 
