@@ -36,17 +36,11 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from camber.dem.contacts import (
-    check_parameters,
-    contact_checks,
-    contact_time,
-    granular_model,
-    granular_pair_commands,
-)
+from camber.dem.contacts import ContactParameters, granular_model, granular_pair_commands
 from camber.dem.lammps_engine import new_lammps
 
 __all__ = ["ChuteParameters", "ChuteRun", "chute_input", "run_chute", "BASE_TOP",
@@ -60,7 +54,7 @@ _SUMS = 16
 
 
 @dataclass(frozen=True)
-class ChuteParameters:
+class ChuteParameters(ContactParameters):
     """One chute run, in reduced units (d = ρ_s = g = 1).
 
     Attributes
@@ -73,20 +67,16 @@ class ChuteParameters:
         Lx and Lz of the periodic base (d).
     duration
         Simulated time from the release (units (d/g)^½).
-    seed
-        Random seed (positions, diameters).
-    friction, restitution, polydispersity, tangential_stiffness_ratio
-        As in :class:`camber.dem.shear.ShearParameters`.
+    seed, friction, restitution, polydispersity, tangential_stiffness_ratio, steps_per_contact
+        The grains and contacts (:class:`camber.dem.contacts.ContactParameters`; keyword-only).
     stiffness
-        κ = k_n/(ρ_s g d²) (2·10⁵, the value of Silbert et al. 2001).
+        κ = k_n/(ρ_s g d²) (2·10⁵, the value of Silbert et al. 2001; keyword-only).
     block_time
         Duration of one sampling block.
     bin_height
         Thickness of a depth bin (d).
     base_density
         Volume fraction of the random base slab (before placement failures).
-    steps_per_contact
-        Time steps per binary contact time t_c.
     """
 
     slope: float
@@ -94,19 +84,13 @@ class ChuteParameters:
     base_length: float = 20.0
     base_width: float = 10.0
     duration: float = 200.0
-    seed: int = 1
-    friction: float = 0.5
-    restitution: float = 0.5
-    polydispersity: float = 0.1
-    stiffness: float = 2.0e5
-    tangential_stiffness_ratio: float = 2.0 / 7.0
+    stiffness: float = field(default=2.0e5, kw_only=True)
     block_time: float = 1.0
     bin_height: float = 1.0
     base_density: float = 0.35
-    steps_per_contact: float = 50.0
 
-    def __post_init__(self):
-        checks = [
+    def own_checks(self) -> list[tuple]:
+        return [
             ("slope", self.slope, 0 < self.slope < 60, "0 < slope < 60 degrees"),
             ("height", self.height, 2 <= self.height <= 200, "2 <= height <= 200 (d)"),
             ("base_length", self.base_length, self.base_length >= 3, ">= 3 (d)"),
@@ -118,9 +102,7 @@ class ChuteParameters:
              "0.2 <= bin_height <= height/2"),
             ("base_density", self.base_density, 0.1 <= self.base_density <= 0.4,
              "0.1 <= base_density <= 0.4"),
-            *contact_checks(self),
         ]
-        check_parameters(checks)
 
     @property
     def mean_grain_volume(self) -> float:
@@ -134,24 +116,9 @@ class ChuteParameters:
                          * self.base_width / self.mean_grain_volume))
 
     @property
-    def _raw_steps(self) -> float:
-        dt_max = contact_time(self.stiffness, self.restitution) / self.steps_per_contact
-        return self.block_time / dt_max
-
-    @property
-    def sample_every(self) -> int:
-        """Steps between two samples inside a block (about 50 samples per block)."""
-        return max(1, int(self._raw_steps // 50))
-
-    @property
-    def block_steps(self) -> int:
-        """Time steps of a block: the fewest multiple of :attr:`sample_every` with a step no
-        longer than t_c/steps_per_contact."""
-        return self.sample_every * math.ceil(self._raw_steps / self.sample_every - 1e-9)
-
-    @property
-    def timestep(self) -> float:
-        return self.block_time / self.block_steps
+    def block_duration(self) -> float:
+        """The sampling block, :attr:`block_time`."""
+        return self.block_time
 
     @property
     def blocks(self) -> int:

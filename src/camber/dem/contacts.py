@@ -1,5 +1,7 @@
 """The contact model camber's DEM inputs share (``camber dem shear``, ``camber dem chute``).
 
+:class:`ContactParameters` holds what every run shares: the grains, the contact model and the time
+step it sets (sampling blocks of a whole number of steps, each no longer than t_c/50 by default).
 Hookean normal spring k_n with normal damping set by the coefficient of restitution e, linear
 tangential spring with history k_t and Coulomb friction μ_p (LAMMPS ``pair_style granular``:
 ``hooke`` / ``linear_history`` / ``damping coeff_restitution``); no rolling resistance. Stiffness
@@ -9,11 +11,12 @@ is in the run's reduced units (k_n/(P₀ d) for shear, k_n/(ρ_s g d²) for the 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 from camber.errors import InputError
 
-__all__ = ["contact_time", "granular_model", "granular_pair_commands", "contact_checks",
-           "check_parameters"]
+__all__ = ["ContactParameters", "contact_time", "granular_model", "granular_pair_commands",
+           "contact_checks", "check_parameters"]
 
 
 def contact_time(stiffness: float, restitution: float) -> float:
@@ -70,3 +73,74 @@ def check_parameters(checks: list[tuple]) -> None:
     for name, value, ok, allowed in checks:
         if not (isinstance(value, int | float) and math.isfinite(value) and ok):
             raise InputError(name, value, allowed)
+
+
+@dataclass(frozen=True, kw_only=True)
+class ContactParameters:
+    """The grains, the contact model and the time stepping of one DEM run (reduced units).
+
+    The base of each run's parameters (:class:`camber.dem.shear.ShearParameters`,
+    :class:`camber.dem.chute.ChuteParameters`); its fields are keyword-only. A run gives the
+    default of ``stiffness`` (its unit differs), the checks of its own fields
+    (:meth:`own_checks`) and the duration of one sampling block (:attr:`block_duration`).
+
+    Attributes
+    ----------
+    seed
+        Random seed (positions, diameters); a fixed seed gives bit-identical results.
+    friction
+        Contact (Coulomb) friction coefficient μ_p.
+    restitution
+        Normal coefficient of restitution e (0 < e ≤ 1).
+    polydispersity
+        Half-width w of the uniform diameter distribution, diameters in [1 − w, 1 + w].
+    stiffness
+        κ = k_n in the run's unit of stiffness.
+    tangential_stiffness_ratio
+        k_t/k_n.
+    steps_per_contact
+        Time steps per binary contact time t_c.
+    """
+
+    seed: int = 1
+    friction: float = 0.5
+    restitution: float = 0.5
+    polydispersity: float = 0.1
+    stiffness: float
+    tangential_stiffness_ratio: float = 2.0 / 7.0
+    steps_per_contact: float = 50.0
+
+    def own_checks(self) -> list[tuple]:
+        """The (name, value, ok, allowed) checks of the run's own fields (checked first)."""
+        return []
+
+    def __post_init__(self):
+        check_parameters([*self.own_checks(), *contact_checks(self)])
+
+    @property
+    def block_duration(self) -> float:
+        """Duration of one sampling block (reduced time); given by the run."""
+        raise NotImplementedError
+
+    @property
+    def max_timestep(self) -> float:
+        """The largest time step allowed, t_c / steps_per_contact (reduced time)."""
+        return contact_time(self.stiffness, self.restitution) / self.steps_per_contact
+
+    @property
+    def sample_every(self) -> int:
+        """Steps between two samples inside a block (about 50 samples per block)."""
+        return max(1, int(self.block_duration / self.max_timestep // 50))
+
+    @property
+    def block_steps(self) -> int:
+        """Time steps of one sampling block: the fewest multiple of :attr:`sample_every` with
+        a step no longer than :attr:`max_timestep`."""
+        raw = self.block_duration / self.max_timestep
+        return self.sample_every * math.ceil(raw / self.sample_every - 1e-9)
+
+    @property
+    def timestep(self) -> float:
+        """dt = block_duration / block_steps <= t_c / steps_per_contact, so that a block is
+        exactly :attr:`block_duration` long."""
+        return self.block_duration / self.block_steps

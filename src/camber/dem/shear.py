@@ -35,16 +35,11 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from camber.dem.contacts import (
-    check_parameters,
-    contact_checks,
-    contact_time,
-    granular_pair_commands,
-)
+from camber.dem.contacts import ContactParameters, contact_time, granular_pair_commands
 from camber.dem.lammps_engine import new_lammps
 
 __all__ = ["ShearParameters", "ShearRun", "shear_input", "run_shear", "contact_time",
@@ -60,7 +55,7 @@ _LAMMPS_ORDER = {"xx": 1, "yy": 2, "zz": 3, "xy": 4, "xz": 5, "yz": 6}  # comput
 
 
 @dataclass(frozen=True)
-class ShearParameters:
+class ShearParameters(ContactParameters):
     """One simple-shear run, in reduced units (d = ρ_s = P₀ = 1).
 
     Attributes
@@ -71,44 +66,28 @@ class ShearParameters:
         Number of spheres N.
     strain
         Shear strain γ̇ t of the sheared part (after compression).
-    seed
-        Random seed (positions, diameters); a fixed seed gives bit-identical results.
-    friction
-        Contact (Coulomb) friction coefficient μ_p.
-    restitution
-        Normal coefficient of restitution e (0 < e ≤ 1).
-    polydispersity
-        Half-width w of the uniform diameter distribution, diameters in [1 − w, 1 + w].
+    seed, friction, restitution, polydispersity, tangential_stiffness_ratio, steps_per_contact
+        The grains and contacts (:class:`camber.dem.contacts.ContactParameters`; keyword-only).
     stiffness
-        κ = k_n/(P₀ d).
-    tangential_stiffness_ratio
-        k_t/k_n.
+        κ = k_n/(P₀ d) (keyword-only).
     block_strain
         Strain of one sampling block.
     compression_time
         Duration of the isotropic compression (reduced time units).
     pressure_gain
         Gain of the pressure control (normalised, per unit time): dL_y/dt = L_y k (P₀ − P)/P₀.
-    steps_per_contact
-        Time steps per binary contact time t_c.
     """
 
     inertial_number: float
     particles: int = 2000
     strain: float = 10.0
-    seed: int = 1
-    friction: float = 0.5
-    restitution: float = 0.5
-    polydispersity: float = 0.1
-    stiffness: float = 1.0e4
-    tangential_stiffness_ratio: float = 2.0 / 7.0
+    stiffness: float = field(default=1.0e4, kw_only=True)
     block_strain: float = 0.01
     compression_time: float = 20.0
     pressure_gain: float = 1.0
-    steps_per_contact: float = 50.0
 
-    def __post_init__(self):
-        checks = [
+    def own_checks(self) -> list[tuple]:
+        return [
             ("inertial_number", self.inertial_number, 0 < self.inertial_number <= 2, "0 < I <= 2"),
             ("particles", self.particles, self.particles >= 50, "an integer >= 50"),
             ("strain", self.strain, self.strain > 0, "> 0"),
@@ -116,33 +95,13 @@ class ShearParameters:
              "0 < block_strain <= strain/32 (at least 32 blocks)"),
             ("compression_time", self.compression_time, self.compression_time > 0, "> 0"),
             ("pressure_gain", self.pressure_gain, self.pressure_gain > 0, "> 0"),
-            *contact_checks(self),
         ]
-        check_parameters(checks)
 
     @property
-    def max_timestep(self) -> float:
-        """The largest time step allowed, t_c / steps_per_contact (reduced time)."""
-        return contact_time(self.stiffness, self.restitution) / self.steps_per_contact
-
-    @property
-    def sample_every(self) -> int:
-        """Steps between two samples of the stress inside a block (about 50 per block)."""
-        raw = self.block_strain / self.inertial_number / self.max_timestep
-        return max(1, int(raw // 50))
-
-    @property
-    def block_steps(self) -> int:
-        """Time steps of one sampling block: the fewest multiple of :attr:`sample_every` with
-        a step no longer than :attr:`max_timestep`."""
-        raw = self.block_strain / self.inertial_number / self.max_timestep
-        return self.sample_every * math.ceil(raw / self.sample_every - 1e-9)
-
-    @property
-    def timestep(self) -> float:
-        """dt = (block_strain / I) / block_steps <= t_c / steps_per_contact, so that a block
-        is exactly ``block_strain`` of strain at the imposed rate."""
-        return self.block_strain / self.inertial_number / self.block_steps
+    def block_duration(self) -> float:
+        """block_strain / I: a block is exactly ``block_strain`` of strain at the imposed
+        rate."""
+        return self.block_strain / self.inertial_number
 
     @property
     def blocks(self) -> int:
