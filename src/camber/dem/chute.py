@@ -40,8 +40,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from camber.dem.contacts import ContactParameters, granular_model, granular_pair_commands
-from camber.dem.lammps_engine import new_lammps
+from camber.dem.contacts import ContactParameters, granular_model, lammps_preamble
+from camber.dem.lammps_engine import lammps_instance
 
 __all__ = ["ChuteParameters", "ChuteRun", "chute_input", "run_chute", "BASE_TOP",
            "NOMINAL_VOLUME_FRACTION"]
@@ -165,18 +165,13 @@ def chute_input(params: ChuteParameters) -> list[str]:
     """The LAMMPS commands of the set-up up to the release (module docstring)."""
     p = params
     lx, lz = p.base_length, p.base_width
-    lo, hi = 1.0 - p.polydispersity, 1.0 + p.polydispersity
+    hi = p.largest_diameter
     gas_top = BASE_TOP + 0.5 + p.height * NOMINAL_VOLUME_FRACTION / INITIAL_VOLUME_FRACTION
     base_count = int(p.base_density * lx * lz * 1.5 / p.mean_grain_volume)
     theta = math.radians(p.slope)
     model = granular_model(p.stiffness, p.restitution, p.friction, p.tangential_stiffness_ratio)
     return [
-        "units lj",
-        "atom_style sphere",
-        "dimension 3",
-        "boundary p fm p",
-        "newton off",
-        "comm_modify vel yes",
+        *lammps_preamble("p fm p"),
         f"region box block 0 {lx!r} 0 {gas_top + 1.0!r} 0 {lz!r} units box",
         "create_box 2 box",
         f"region base_slab block 0 {lx!r} 0.5 {BASE_TOP!r} 0 {lz!r} units box",
@@ -185,13 +180,7 @@ def chute_input(params: ChuteParameters) -> list[str]:
         f"create_atoms 1 random {p.particles} {p.seed} gas overlap {hi!r} maxtry 1000",
         "group base type 2",
         "group flow type 1",
-        f"variable diameter atom {lo!r}+{hi - lo!r}*random(0,1,{p.seed + 1})",
-        "set group all diameter v_diameter",
-        "set group all density 1.0",
-        *granular_pair_commands(p.stiffness, p.restitution, p.friction,
-                                p.tangential_stiffness_ratio),
-        f"timestep {p.timestep!r}",
-        "neighbor 0.2 bin",
+        *p.grain_commands(),
         "neigh_modify delay 0 every 1 check yes exclude type 2 2",
         "fix integrate flow nve/sphere",
         "fix frozen base freeze",
@@ -225,11 +214,9 @@ def run_chute(params: ChuteParameters, progress: Callable[[int, int], None] | No
 
     ``progress(done_blocks, total_blocks)`` is called after each block.
     """
-    own = lmp is None
-    lmp = new_lammps() if own else lmp
-    started = time.perf_counter()
     p = params
-    try:
+    with lammps_instance(lmp) as lmp:
+        started = time.perf_counter()
         setup = chute_input(p)
         lmp.commands_list(setup)
         lmp.command("variable nflow equal count(flow)")
@@ -252,6 +239,3 @@ def run_chute(params: ChuteParameters, progress: Callable[[int, int], None] | No
                         bin_volume=p.base_length * p.bin_height * p.base_width,
                         base_grains=base_grains, seconds=time.perf_counter() - started,
                         atom_steps=p.blocks * p.block_steps * (n_flow + base_grains))
-    finally:
-        if own:
-            lmp.close()

@@ -15,8 +15,8 @@ from dataclasses import dataclass
 
 from camber.errors import InputError
 
-__all__ = ["ContactParameters", "contact_time", "granular_model", "granular_pair_commands",
-           "contact_checks", "check_parameters"]
+__all__ = ["ContactParameters", "lammps_preamble", "contact_time", "granular_model",
+           "granular_pair_commands", "contact_checks", "check_parameters"]
 
 
 def contact_time(stiffness: float, restitution: float) -> float:
@@ -48,6 +48,14 @@ def granular_pair_commands(stiffness: float, restitution: float, friction: float
     """The LAMMPS ``pair_style`` / ``pair_coeff`` lines of the contact model (module docstring)."""
     model = granular_model(stiffness, restitution, friction, tangential_stiffness_ratio)
     return ["pair_style granular", f"pair_coeff * * {model}"]
+
+
+def lammps_preamble(boundary: str) -> list[str]:
+    """The first LAMMPS commands of every run: reduced units (``lj``), finite-size spheres in 3-D,
+    the box's ``boundary`` (e.g. ``"p p p"``), no Newton's third law across processors and the
+    ghost atoms' velocities communicated (the granular pair needs them)."""
+    return ["units lj", "atom_style sphere", "dimension 3", f"boundary {boundary}", "newton off",
+            "comm_modify vel yes"]
 
 
 def contact_checks(params) -> list[tuple]:
@@ -116,6 +124,26 @@ class ContactParameters:
 
     def __post_init__(self):
         check_parameters([*self.own_checks(), *contact_checks(self)])
+
+    @property
+    def largest_diameter(self) -> float:
+        """1 + w: the overlap distance of the random placement of the grains."""
+        return 1.0 + self.polydispersity
+
+    def grain_commands(self) -> list[str]:
+        """The LAMMPS commands, once the atoms exist, that give every grain its diameter
+        (uniform in [1 − w, 1 + w], seed + 1) and density 1, set the contact model (module
+        docstring; k_n = κ in the run's unit) and the time step, and the neighbour skin 0.2."""
+        lo, hi = 1.0 - self.polydispersity, self.largest_diameter
+        return [
+            f"variable diameter atom {lo!r}+{hi - lo!r}*random(0,1,{self.seed + 1})",
+            "set group all diameter v_diameter",
+            "set group all density 1.0",
+            *granular_pair_commands(self.stiffness, self.restitution, self.friction,
+                                    self.tangential_stiffness_ratio),
+            f"timestep {self.timestep!r}",
+            "neighbor 0.2 bin",
+        ]
 
     @property
     def block_duration(self) -> float:

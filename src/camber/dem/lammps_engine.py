@@ -18,11 +18,13 @@ import ctypes
 import functools
 import os
 import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 from camber.errors import InputError
 
-__all__ = ["LammpsUnavailable", "REQUIRED_STYLES", "load_lammps", "new_lammps",
+__all__ = ["LammpsUnavailable", "REQUIRED_STYLES", "load_lammps", "new_lammps", "lammps_instance",
            "mpi_library_candidates", "lammps_version"]
 
 #: LAMMPS styles camber's inputs use (GRANULAR and EXTRA-FIX packages).
@@ -97,6 +99,20 @@ def load_lammps():
 def new_lammps():
     """A fresh serial LAMMPS instance (no log, no screen output)."""
     return load_lammps()(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+
+
+@contextmanager
+def lammps_instance(lmp=None) -> Iterator:
+    """``lmp`` itself when given (the caller closes it), else a :func:`new_lammps` closed when
+    the ``with`` block ends, however it ends."""
+    if lmp is not None:
+        yield lmp
+        return
+    own = new_lammps()
+    try:
+        yield own
+    finally:
+        own.close()
 
 
 @functools.cache

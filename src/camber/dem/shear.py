@@ -39,8 +39,8 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from camber.dem.contacts import ContactParameters, contact_time, granular_pair_commands
-from camber.dem.lammps_engine import new_lammps
+from camber.dem.contacts import ContactParameters, contact_time, lammps_preamble
+from camber.dem.lammps_engine import lammps_instance
 
 __all__ = ["ShearParameters", "ShearRun", "shear_input", "run_shear", "contact_time",
            "STRESS_COMPONENTS", "profile_bins", "shear_stage_input"]
@@ -127,25 +127,13 @@ def shear_input(params: ShearParameters) -> list[str]:
     :func:`run_shear`, block by block). Reduced units; see the module docstring."""
     p = params
     L = _initial_box(p)
-    lo, hi = 1.0 - p.polydispersity, 1.0 + p.polydispersity
+    hi = p.largest_diameter
     return [
-        "units lj",
-        "atom_style sphere",
-        "dimension 3",
-        "boundary p p p",
-        "newton off",
-        "comm_modify vel yes",
+        *lammps_preamble("p p p"),
         f"region box prism 0 {L!r} 0 {L!r} 0 {L!r} 0 0 0 units box",
         "create_box 1 box",
         f"create_atoms 1 random {p.particles} {p.seed} NULL overlap {hi!r} maxtry 1000",
-        f"variable diameter atom {lo!r}+{hi - lo!r}*random(0,1,{p.seed + 1})",
-        "set group all diameter v_diameter",
-        "set group all density 1.0",
-        # k_n = kappa P0 d with P0 = d = 1
-        *granular_pair_commands(p.stiffness, p.restitution, p.friction,
-                                p.tangential_stiffness_ratio),
-        f"timestep {p.timestep!r}",
-        "neighbor 0.2 bin",
+        *p.grain_commands(),  # k_n = kappa P0 d with P0 = d = 1
         "neigh_modify delay 0 every 1 check yes",
         "fix integrate all nve/sphere",
         # measured streaming profile: mean v_x in y bins about one grain thick
@@ -253,10 +241,8 @@ def run_shear(params: ShearParameters, progress: Callable[[int, int], None] | No
     lmp
         A fresh LAMMPS instance to use (default: a new serial one, closed at the end).
     """
-    own = lmp is None
-    lmp = new_lammps() if own else lmp
-    started = time.perf_counter()
-    try:
+    with lammps_instance(lmp) as lmp:
+        started = time.perf_counter()
         setup = shear_input(params)
         created = setup.index("create_box 1 box") + 2
         lmp.commands_list(setup[:created])
@@ -297,9 +283,6 @@ def run_shear(params: ShearParameters, progress: Callable[[int, int], None] | No
                         seconds=time.perf_counter() - started,
                         shear_seconds=time.perf_counter() - shear_started,
                         atom_steps=steps_done * params.particles)
-    finally:
-        if own:
-            lmp.close()
 
 
 def _tilt(lmp) -> tuple[float, float, float]:
