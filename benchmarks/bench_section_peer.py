@@ -40,6 +40,8 @@ sys.path.insert(0, str(HERE))
 
 from peer_p2_skfem import PeerCase, solve_peer  # noqa: E402
 
+from camber.section.config import GLASS_BEADS_RHEOLOGY  # noqa: E402
+
 REPEATS = 2
 PEER_GRID = (400, 40)
 CAMBER_GRIDS = [(160, 64), (200, 80), (240, 96), (320, 128), (400, 160), (480, 192)]
@@ -54,13 +56,7 @@ depth = "10 mm"
 slope = "25 deg"
 [rheology]
 law = "mu_i"
-density = "1500 kg/m^3"
-mu_s = 0.3819
-mu_2 = 0.6435
-i_0 = 0.279
-grain_diameter = "0.53 mm"
-grain_density = "2500 kg/m^3"
-shear_rate_regularisation = "1e-3 1/s"
+""" + GLASS_BEADS_RHEOLOGY + """shear_rate_regularisation = "1e-3 1/s"
 [grid]
 nz = {nz}
 ny = {ny}

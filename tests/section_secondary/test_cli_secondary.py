@@ -20,6 +20,7 @@ import pytest
 import xarray as xr
 
 from camber.cli import main
+from camber.section.config import GLASS_BEADS_RHEOLOGY
 
 pytestmark = pytest.mark.cli
 
@@ -34,13 +35,7 @@ depth = "10 mm"
 slope = "25 deg"
 [rheology]
 law = "granular_second_order"
-density = "1500 kg/m^3"
-mu_s = 0.3819
-mu_2 = 0.6435
-i_0 = 0.279
-grain_diameter = "0.53 mm"
-grain_density = "2500 kg/m^3"
-n2 = -0.02
+""" + GLASS_BEADS_RHEOLOGY + """n2 = -0.02
 [grid]
 nz = 32
 ny = 8

@@ -75,7 +75,20 @@ from camber.rheology.coefficients import as_law, check_second_normal_stress_diff
 from camber.units import parse_quantity
 
 __all__ = ["SectionConfig", "load_config", "quantity", "check_pressure_fixed_point",
-           "PRESSURE_FIXED_POINT_LIMIT"]
+           "PRESSURE_FIXED_POINT_LIMIT", "GLASS_BEADS_RHEOLOGY"]
+
+#: The ``[rheology]`` keys of the glass beads of camber's benchmarks, examples and tests, to follow
+#: a ``law = "mu_i"`` or ``law = "granular_second_order"`` line: μ(I) of Jop, Forterre & Pouliquen
+#: (2005) as μ_s = tan 20.9°, μ_2 = tan 32.76° (four places), I_0 = 0.279, d = 0.53 mm; grain
+#: density 2500 kg/m³ (typical of glass) and bulk density 1500 kg/m³ (illustrative, φ ρ_s with
+#: φ = 0.6).
+GLASS_BEADS_RHEOLOGY = """density = "1500 kg/m^3"
+mu_s = 0.3819
+mu_2 = 0.6435
+i_0 = 0.279
+grain_diameter = "0.53 mm"
+grain_density = "2500 kg/m^3"
+"""
 
 #: The bed-normal pressure p − n_y² N2(I) p = P_lith is solved by the fixed point
 #: p ← P_lith + n_y² N2(I) p (:func:`camber.section.pressure.pressure_and_shear_stress`: at most

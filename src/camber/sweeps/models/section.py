@@ -20,6 +20,7 @@ import numpy as np
 import xarray as xr
 
 from camber.models.section import MODEL as CONTRACT
+from camber.section.config import GLASS_BEADS_RHEOLOGY
 from camber.sweeps.registry import SweepModel
 
 __all__ = ["results", "MODEL", "BENCHMARK_SPEC"]
@@ -62,13 +63,7 @@ depth = "10 mm"
 slope = "25 deg"
 [base.rheology]
 law = "mu_i"
-density = "1500 kg/m^3"
-mu_s = 0.3819
-mu_2 = 0.6435
-i_0 = 0.279
-grain_diameter = "0.53 mm"
-grain_density = "2500 kg/m^3"
-[base.grid]
+''' + GLASS_BEADS_RHEOLOGY + '''[base.grid]
 nz = 100
 ny = 50
 [sweep]
