@@ -33,14 +33,10 @@ def calibrate(
     import xarray as xr
 
     from camber.calibration.material import QUANTITIES, calibrate_dataset, material_text
-    from camber.io.atomic import check_writable, write_file_atomic
+    from camber.io.atomic import check_output_and_figure, write_file_atomic, write_with_figure
     from camber.units import parse_quantity
 
-    check_writable(out, force, "--out")
-    if plot is not None:
-        check_writable(plot, force, "--plot")
-        if plot.resolve() == out.resolve():
-            raise InputError("--plot", str(plot), "a file different from --out")
+    check_output_and_figure(out, plot, force)
     if name is None:
         name = re.sub(r"[^a-z0-9]+", "-", out.stem.lower()).strip("-") or "dem-material"
     d = parse_quantity(grain_diameter, "--grain-diameter", "m", "a length, e.g. '0.5 mm'")
@@ -70,13 +66,7 @@ def calibrate(
             points[var] = cal.points[table]
             fits[var] = (grid, best, best - 1.96 * se, best + 1.96 * se, fit.form.name)
         png = render_calibration_figure(points, fits)
-    write_file_atomic(out, text, overwrite=force)
-    if png is not None:
-        try:
-            write_file_atomic(plot, png, overwrite=force)
-        except BaseException:
-            out.unlink(missing_ok=True)
-            raise
+    write_with_figure(lambda: write_file_atomic(out, text, overwrite=force), plot, png, force)
     for table, choice in cal.laws.items():
         fit = choice.chosen
         params = ", ".join(f"{k} = {fit.values[k]:.4g} [{fit.intervals[k][0]:.4g}, "

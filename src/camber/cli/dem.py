@@ -114,7 +114,7 @@ def shear(
 
     from camber.dem.dataset import shear_dataset
     from camber.dem.lammps_engine import lammps_version, load_lammps
-    from camber.io.netcdf import check_writable
+    from camber.io.atomic import check_output_and_figure
     from camber.sweeps import parse_spec, run_sweep
 
     table = read_shear_spec(spec) if spec is not None else {}
@@ -133,11 +133,7 @@ def shear(
     n_workers = table.pop("workers", None)
     if n_workers is not None and (not isinstance(n_workers, int) or n_workers < 1):
         raise InputError("--workers", n_workers, "an integer >= 1")
-    check_writable(out, force, "--out")
-    if plot is not None:
-        check_writable(plot, force, "--plot")
-        if plot.resolve() == out.resolve():
-            raise InputError("--plot", str(plot), "a file different from --out")
+    check_output_and_figure(out, plot, force)
     base = "\n".join(f"{k} = {json.dumps(v)}" for k, v in sorted(table.items()))
     text = (f'model = "dem-shear"\ndescription = "camber dem shear"\n[base]\n{base}\n'
             f"[sweep]\ninertial_number = {json.dumps(values)}\n")
@@ -228,7 +224,7 @@ def chute(
     from camber.dem.chute import ChuteParameters, run_chute
     from camber.dem.chute_profiles import chute_dataset
     from camber.dem.lammps_engine import lammps_version, load_lammps
-    from camber.io.netcdf import check_writable
+    from camber.io.atomic import check_output_and_figure
     from camber.units import parse_quantity
 
     table = read_spec(spec, CHUTE_KEYS) if spec is not None else {}
@@ -258,11 +254,7 @@ def chute(
             exc.field, "--" + exc.field.replace("_", "-"))
         raise InputError(option, exc.value, exc.allowed, str(spec) if spec else None
                          ) from None
-    check_writable(out, force, "--out")
-    if plot is not None:
-        check_writable(plot, force, "--plot")
-        if plot.resolve() == out.resolve():
-            raise InputError("--plot", str(plot), "a file different from --out")
+    check_output_and_figure(out, plot, force)
     load_lammps()  # a clear error (exit 2) before any work if LAMMPS cannot load
     console = Console(stderr=True, soft_wrap=True, highlight=False)
     if not quiet:
@@ -294,17 +286,11 @@ def write_outputs(ds, out: Path, plot: Path | None, render, force: bool) -> None
     """Write the NetCDF ``out`` and, if asked, the figure ``render(ds)`` to ``plot``, both
     atomically: the figure is drawn before anything is written, and if the figure cannot be
     written the NetCDF is removed (both files or neither)."""
-    from camber.io.atomic import write_file_atomic
+    from camber.io.atomic import write_with_figure
     from camber.io.netcdf import write_dataset
 
     png = render(ds) if plot is not None else None
-    write_dataset(ds, out, overwrite=force)
-    if png is not None:
-        try:
-            write_file_atomic(plot, png, overwrite=force)
-        except BaseException:
-            out.unlink(missing_ok=True)
-            raise
+    write_with_figure(lambda: write_dataset(ds, out, overwrite=force), plot, png, force)
 
 
 def register(app: typer.Typer) -> None:

@@ -10,8 +10,6 @@ from typing import Annotated
 import numpy as np
 import typer
 
-from camber.errors import InputError
-
 HELP = """Solve the steady down-slope flow in a channel cross-section (part 1) and, with
 --secondary, its first-order secondary flow and free-surface deflection (part 2).
 
@@ -35,8 +33,8 @@ def section(
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing outputs.")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", help="No progress/Newton report.")] = False,
 ) -> None:
-    from camber.io.atomic import write_file_atomic
-    from camber.io.netcdf import check_writable, write_dataset
+    from camber.io.atomic import check_output_and_figure, write_with_figure
+    from camber.io.netcdf import write_dataset
     from camber.models.section import MODEL
     from camber.section.config import load_config
     from camber.section.physical_regime import flow_regime
@@ -45,11 +43,7 @@ def section(
     run = MODEL.build(cfg, verbose=not quiet, secondary=secondary)
     regime = flow_regime(run.problem)  # "no steady flow" was refused by MODEL.build
     with_secondary = run.secondary and not regime.at_rest
-    check_writable(out, force, "--out")
-    if plot is not None:
-        check_writable(plot, force, "--plot")
-        if plot.resolve() == out.resolve():
-            raise InputError("--plot", str(plot), "a file different from --out")
+    check_output_and_figure(out, plot, force)
     result = MODEL.solve(run, log=None if quiet else (lambda line: typer.echo(line, err=True)))
     solution = result.solution
     ds = result.to_dataset()
@@ -62,13 +56,7 @@ def section(
         png, exaggeration = render_section_figure(ds)
         if exaggeration is not None:
             ds.attrs["plot_surface_deflection_exaggeration"] = exaggeration
-    write_dataset(ds, out, overwrite=force)
-    if png is not None:
-        try:
-            write_file_atomic(plot, png, overwrite=force)
-        except BaseException:
-            out.unlink(missing_ok=True)  # all or nothing: the figure's target appeared meanwhile
-            raise
+    write_with_figure(lambda: write_dataset(ds, out, overwrite=force), plot, png, force)
     if regime.at_rest:
         typer.echo(regime.line())
     u_max = ds.surface_velocity.max().item()

@@ -22,14 +22,14 @@ import os
 import re
 import socket
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
 from camber.errors import InputError
 
 __all__ = ["check_writable", "check_folder_writable", "check_output_folder", "atomic_path",
-           "write_file_atomic",
+           "write_file_atomic", "check_output_and_figure", "write_with_figure",
            "owner_tag", "process_alive", "remove_orphaned_temporaries"]
 
 _EXISTS = "a file that does not exist yet (use --force to overwrite it)"
@@ -195,6 +195,37 @@ def write_file_atomic(path: str | os.PathLike, data: bytes | str, overwrite: boo
     with atomic_path(path, overwrite=overwrite) as tmp:
         tmp.write_bytes(data.encode("utf-8") if isinstance(data, str) else data)
     return Path(path)
+
+
+def check_output_and_figure(out: str | os.PathLike, plot: str | os.PathLike | None,
+                            overwrite: bool = False) -> None:
+    """Check, before any work, the output ``out`` (``--out``) and the optional figure ``plot``
+    (``--plot``) of a command: each may be written (:func:`check_writable`) and they are two
+    different files."""
+    check_writable(out, overwrite, "--out")
+    if plot is not None:
+        check_writable(plot, overwrite, "--plot")
+        if Path(plot).resolve() == Path(out).resolve():
+            raise InputError("--plot", str(plot), "a file different from --out")
+
+
+def write_with_figure(write_out: Callable[[], Path], plot: str | os.PathLike | None,
+                      png: bytes | None, overwrite: bool = False) -> Path:
+    """Write a command's output, then its figure: both files or neither.
+
+    ``write_out()`` writes the output atomically and returns its path; then the PNG bytes
+    ``png`` (drawn beforehand, so that a plotting failure writes nothing), if not None, go to
+    ``plot`` atomically. If the figure cannot be written (e.g. its target appeared meanwhile),
+    the output just written is removed and the error raised.
+    """
+    out = write_out()
+    if png is not None:
+        try:
+            write_file_atomic(plot, png, overwrite=overwrite)
+        except BaseException:
+            Path(out).unlink(missing_ok=True)
+            raise
+    return out
 
 
 def remove_orphaned_temporaries(folder: str | os.PathLike) -> list[Path]:
