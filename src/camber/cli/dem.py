@@ -15,7 +15,10 @@ from camber.errors import InputError
 dem_app = typer.Typer(help="Discrete-element measurements of the rheology with LAMMPS "
                            "(docs/dem.md).", no_args_is_help=True)
 
-#: the options of the grains and contacts common to ``dem shear`` and ``dem chute``
+#: the options common to ``dem shear`` and ``dem chute``: outputs, progress, grains and contacts
+OutOption = Annotated[Path | None, typer.Option("--out", help="NetCDF output (CF).")]
+PlotOption = Annotated[Path | None, typer.Option("--plot", help="Optional PNG figure.")]
+QuietOption = Annotated[bool, typer.Option("--quiet", help="No progress bar.")]
 SeedOption = Annotated[int | None, typer.Option("--seed", help="Random seed (1).")]
 FrictionOption = Annotated[float | None, typer.Option(
     "--friction", help="Contact friction coefficient (0.5).")]
@@ -78,6 +81,14 @@ def read_spec(path: Path, keys: tuple[str, ...]) -> dict:
     return table
 
 
+def read_settings(spec: Path | None, keys: tuple[str, ...], options: dict) -> dict:
+    """The settings of a ``camber dem`` command: the table of its spec (:func:`read_spec`;
+    empty without one), overridden by every option given on the command line (not None)."""
+    table = read_spec(spec, keys) if spec is not None else {}
+    table.update({key: value for key, value in options.items() if value is not None})
+    return table
+
+
 @dem_app.command("shear")
 def shear(
     spec: Annotated[Path | None, typer.Argument(
@@ -86,7 +97,7 @@ def shear(
     inertial_number: Annotated[str | None, typer.Option(
         "--inertial-number", help="Imposed inertial numbers, comma separated "
                                   "(e.g. 0.01,0.03,0.1,0.3).")] = None,
-    out: Annotated[Path | None, typer.Option("--out", help="NetCDF output (CF).")] = None,
+    out: OutOption = None,
     particles: Annotated[int | None, typer.Option("--particles", help="Spheres (2000).")] = None,
     strain: Annotated[float | None, typer.Option(
         "--strain", help="Shear strain of each run (10).")] = None,
@@ -98,13 +109,13 @@ def shear(
         "--stiffness", help="kappa = k_n/(P0 d) (1e4).")] = None,
     block_strain: Annotated[float | None, typer.Option(
         "--block-strain", help="Strain of one sampling block (0.01).")] = None,
-    plot: Annotated[Path | None, typer.Option("--plot", help="Optional PNG figure.")] = None,
+    plot: PlotOption = None,
     workers: Annotated[int | None, typer.Option(
         "--workers", help="Dask worker processes (default: number of CPUs).")] = None,
     force: Annotated[bool, typer.Option(
         "--force", help="Overwrite existing outputs (and reuse a work folder of other "
                         "settings).")] = False,
-    quiet: Annotated[bool, typer.Option("--quiet", help="No progress bar.")] = False,
+    quiet: QuietOption = False,
 ) -> int:
     """Pressure-controlled simple shear (Lees-Edwards) of frictional spheres, one run per I:
     mu, phi, N1, N2 with block-averaged errors and the stress series -> OUT (docs/dem.md).
@@ -117,14 +128,11 @@ def shear(
     from camber.io.atomic import check_output_and_figure
     from camber.sweeps import parse_spec, run_sweep
 
-    table = read_shear_spec(spec) if spec is not None else {}
-    given = {"inertial_number": inertial_number, "particles": particles, "strain": strain,
-             "seed": seed, "friction": friction, "restitution": restitution,
-             "polydispersity": polydispersity, "stiffness": stiffness,
-             "block_strain": block_strain, "workers": workers}
-    for key, value in given.items():
-        if value is not None:
-            table[key] = value
+    table = read_settings(spec, SHEAR_KEYS, {
+        "inertial_number": inertial_number, "particles": particles, "strain": strain,
+        "seed": seed, "friction": friction, "restitution": restitution,
+        "polydispersity": polydispersity, "stiffness": stiffness,
+        "block_strain": block_strain, "workers": workers})
     if out is None:
         raise InputError("--out", None, "a NetCDF file name (required)")
     if "inertial_number" not in table:
@@ -202,7 +210,7 @@ def chute(
         "--base", help="Periodic base Lx x Lz in grain diameters (20x10).")] = None,
     duration: Annotated[float | None, typer.Option(
         "--time", help="Simulated time in (d/g)^(1/2) (200).")] = None,
-    out: Annotated[Path | None, typer.Option("--out", help="NetCDF output (CF).")] = None,
+    out: OutOption = None,
     seed: SeedOption = None,
     friction: FrictionOption = None,
     restitution: RestitutionOption = None,
@@ -213,9 +221,9 @@ def chute(
         "--block-time", help="Duration of one sampling block (1).")] = None,
     bin_height: Annotated[float | None, typer.Option(
         "--bin-height", help="Thickness of a depth bin in d (1).")] = None,
-    plot: Annotated[Path | None, typer.Option("--plot", help="Optional PNG figure.")] = None,
+    plot: PlotOption = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing outputs.")] = False,
-    quiet: Annotated[bool, typer.Option("--quiet", help="No progress bar.")] = False,
+    quiet: QuietOption = False,
 ) -> int:
     """Inclined-plane flow on a rough frozen base (Silbert et al. 2001 set-up): depth profiles
     of u, phi, the stress, I, mu, N1, N2 with block-averaged errors -> OUT (docs/dem.md)."""
@@ -227,14 +235,11 @@ def chute(
     from camber.io.atomic import check_output_and_figure
     from camber.units import parse_quantity
 
-    table = read_spec(spec, CHUTE_KEYS) if spec is not None else {}
-    given = {"slope": slope, "height": height, "base": base, "time": duration, "seed": seed,
-             "friction": friction, "restitution": restitution,
-             "polydispersity": polydispersity, "stiffness": stiffness,
-             "block_time": block_time, "bin_height": bin_height}
-    for key, value in given.items():
-        if value is not None:
-            table[key] = value
+    table = read_settings(spec, CHUTE_KEYS, {
+        "slope": slope, "height": height, "base": base, "time": duration, "seed": seed,
+        "friction": friction, "restitution": restitution,
+        "polydispersity": polydispersity, "stiffness": stiffness,
+        "block_time": block_time, "bin_height": bin_height})
     if out is None:
         raise InputError("--out", None, "a NetCDF file name (required)")
     if "slope" not in table:
