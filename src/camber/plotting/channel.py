@@ -13,16 +13,9 @@ import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from camber.io.atomic import write_file_atomic  # noqa: E402
+from camber.plotting.png import save_figure  # noqa: E402
 
 __all__ = ["channel_figure", "plot_channel", "plot_flux_curves"]
-
-
-def _save_atomic(fig, path: str | os.PathLike) -> Path:
-    """Render ``fig`` (closed afterwards) and write it through :mod:`camber.io.atomic`."""
-    from camber.plotting.experiments import png_bytes
-
-    return write_file_atomic(path, png_bytes(fig, dpi=120))
 
 
 def _assumed_note(attrs: dict) -> str:
@@ -32,7 +25,7 @@ def _assumed_note(attrs: dict) -> str:
 
 def plot_channel(ds: xr.Dataset, path: str | os.PathLike) -> Path:
     """Write :func:`channel_figure` of ``ds`` to ``path`` (PNG, atomically)."""
-    return _save_atomic(channel_figure(ds), path)
+    return save_figure(channel_figure(ds), path)
 
 
 def channel_figure(ds: xr.Dataset):
@@ -174,4 +167,4 @@ def plot_flux_curves(curves: xr.Dataset, path: str | os.PathLike,
     if note:
         fig.text(0.01, 0.005, note, fontsize=7, color="firebrick")
     fig.tight_layout(rect=(0, 0.04, 1, 0.94))
-    return _save_atomic(fig, path)
+    return save_figure(fig, path)

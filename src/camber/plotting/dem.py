@@ -4,8 +4,6 @@ of ``camber dem chute`` (the depth profiles and the kinetic-energy series), and 
 
 from __future__ import annotations
 
-import io
-
 import matplotlib
 import numpy as np
 
@@ -13,19 +11,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import NullFormatter  # noqa: E402
 
+from camber.plotting.png import png_bytes  # noqa: E402
+
 __all__ = ["render_shear_figure", "render_calibration_figure", "render_chute_figure"]
 
 _PANELS = (("friction_coefficient", r"$\mu = \sigma_{xy}/p$"),
            ("volume_fraction", r"$\phi$"),
            ("n1", r"$N_1 = (\sigma_{xx}-\sigma_{yy})/p$"),
            ("n2", r"$N_2 = (\sigma_{yy}-\sigma_{zz})/p$"))
-
-
-def _png(fig) -> bytes:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=120)
-    plt.close(fig)
-    return buf.getvalue()
 
 
 def render_shear_figure(ds) -> bytes:
@@ -63,7 +56,7 @@ def render_shear_figure(ds) -> bytes:
     fig.suptitle(f"camber dem shear: N = {ds.attrs.get('dem_particles')}, "
                  f"mu_p = {ds.attrs.get('dem_friction')}, seed {ds.attrs.get('dem_seed')} "
                  "(LAMMPS; error bars 2 s.e.)", fontsize=10)
-    return _png(fig)
+    return png_bytes(fig, dpi=120)
 
 
 def render_calibration_figure(points: dict, fits: dict) -> bytes:
@@ -87,7 +80,7 @@ def render_calibration_figure(points: dict, fits: dict) -> bytes:
         ax.set_ylabel(label)
         ax.legend(fontsize=7)
     fig.suptitle("camber calibrate: laws fitted to camber dem shear measurements", fontsize=10)
-    return _png(fig)
+    return png_bytes(fig, dpi=120)
 
 
 def render_chute_figure(ds) -> bytes:
@@ -117,4 +110,4 @@ def render_chute_figure(ds) -> bytes:
     fig.suptitle(f"camber dem chute: slope {ds.attrs.get('dem_slope')} deg, H = "
                  f"{ds.attrs.get('dem_height')} d, {int(ds['flowing_grains'])} grains, seed "
                  f"{ds.attrs.get('dem_seed')} ({steady}; LAMMPS; error bars 2 s.e.)", fontsize=10)
-    return _png(fig)
+    return png_bytes(fig, dpi=120)

@@ -7,10 +7,6 @@ for measurements.
 
 from __future__ import annotations
 
-import io
-import os
-from pathlib import Path
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -18,7 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from camber.experiments.schema import run_labels, runs_of  # noqa: E402
-from camber.io.atomic import write_file_atomic  # noqa: E402
+from camber.plotting.png import png_bytes, save_png  # noqa: E402  (re-exported)
 
 __all__ = ["is_synthetic", "profiles_figure", "collapse_figure", "shear_ratio_figure",
            "exponent_figure", "bootstrap_figure", "png_bytes", "save_png"]
@@ -185,16 +181,3 @@ def bootstrap_figure(ds, fits):
     ax.legend(fontsize=7)
     _label_provenance(fig, ds, "Bootstrap distribution of lambda")
     return fig
-
-
-def png_bytes(fig, dpi: int = 110) -> bytes:
-    """The figure as PNG bytes (closes it)."""
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
-    plt.close(fig)
-    return buf.getvalue()
-
-
-def save_png(data: bytes, path: str | os.PathLike) -> Path:
-    """Write PNG bytes atomically (temporary name in the same folder, then rename)."""
-    return write_file_atomic(path, data)

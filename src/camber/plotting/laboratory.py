@@ -15,7 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from camber.plotting.channel import _save_atomic  # noqa: E402
+from camber.plotting.png import save_figure  # noqa: E402
 
 __all__ = ["plot_laboratory_channel", "plot_laboratory_series"]
 
@@ -43,7 +43,7 @@ def plot_laboratory_channel(ds: xr.Dataset, path: str | os.PathLike) -> Path:
                  f"W = {float(ds['width']) * 1e3:.1f} mm", fontsize=10)
     fig.text(0.01, 0.005, _NOTE, fontsize=6)
     fig.tight_layout(rect=(0, 0.02, 1, 1))
-    return _save_atomic(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_laboratory_series(series: dict, collapse: dict, path: str | os.PathLike,
@@ -97,4 +97,4 @@ def plot_laboratory_series(series: dict, collapse: dict, path: str | os.PathLike
     ax_c.legend(fontsize=6)
     fig.text(0.01, 0.005, _NOTE, fontsize=7)
     fig.tight_layout(rect=(0, 0.02, 1, 1))
-    return _save_atomic(fig, path)
+    return save_figure(fig, path)
