@@ -45,6 +45,39 @@ def _check_inertial_number(inertial_number: Any) -> Any:
     return inertial_number
 
 
+def _check_finite(law: Any, names: tuple[str, ...]) -> None:
+    """InputError for the first of the parameters ``names`` of ``law`` that is not finite."""
+    for name in names:
+        if not np.isfinite(getattr(law, name)):
+            raise InputError(name, getattr(law, name), "a finite number")
+
+
+class _SaturatingForm:
+    """value and derivative of the saturating form c(I) = low + (high − low) I/(scale + I),
+    shared by the laws written in it (:class:`Saturating`, :class:`MuI`); a law gives its
+    (low, high, scale) by :meth:`_form`. Plain arithmetic: numbers, arrays or SymPy symbols."""
+
+    depends_on_inertial_number = True
+
+    def _form(self) -> tuple[Any, Any, Any]:  # pragma: no cover - given by each law
+        raise NotImplementedError
+
+    def value(self, inertial_number: Any) -> Any:
+        """c(I) (dimensionless); I >= 0 (I = inf gives the high limit)."""
+        _check_inertial_number(inertial_number)
+        low, high, scale = self._form()
+        return low + (high - low) * inertial_number / (scale + inertial_number)
+
+    def derivative(self, inertial_number: Any) -> Any:
+        """dc/dI = (high − low) scale / (scale + I)²."""
+        _check_inertial_number(inertial_number)
+        low, high, scale = self._form()
+        return (high - low) * scale / (scale + inertial_number) ** 2
+
+    def __call__(self, inertial_number: Any) -> Any:
+        return self.value(inertial_number)
+
+
 @dataclass(frozen=True)
 class Constant:
     """A law that does not depend on I: μ, N1 or N2 = ``value``.
@@ -93,9 +126,7 @@ class LinearInI:
     depends_on_inertial_number = True
 
     def __post_init__(self):
-        for name in ("a", "b"):
-            if not np.isfinite(getattr(self, name)):
-                raise InputError(name, getattr(self, name), "a finite number")
+        _check_finite(self, ("a", "b"))
 
     def value(self, inertial_number: Any) -> Any:
         _check_inertial_number(inertial_number)
@@ -110,7 +141,7 @@ class LinearInI:
 
 
 @dataclass(frozen=True)
-class Saturating:
+class Saturating(_SaturatingForm):
     """A law saturating in the inertial number: c_0 + (c_∞ − c_0)/(I_c/I + 1).
 
     Written as c_0 + (c_∞ − c_0) I/(I_c + I) (finite at I = 0, → c_∞ as I → ∞), the form of μ(I)
@@ -126,29 +157,19 @@ class Saturating:
     c_inf: float
     i_c: float
 
-    depends_on_inertial_number = True
-
     def __post_init__(self):
-        for name in ("c_0", "c_inf", "i_c"):
-            if not np.isfinite(getattr(self, name)):
-                raise InputError(name, getattr(self, name), "a finite number")
+        _check_finite(self, ("c_0", "c_inf", "i_c"))
         if not self.i_c > 0:
             raise InputError("i_c", self.i_c, "i_c > 0")
 
-    def value(self, inertial_number: Any) -> Any:
-        _check_inertial_number(inertial_number)
-        return self.c_0 + (self.c_inf - self.c_0) * inertial_number / (self.i_c + inertial_number)
-
-    def derivative(self, inertial_number: Any) -> Any:
-        """dc/dI = (c_∞ − c_0) I_c / (I_c + I)²."""
-        _check_inertial_number(inertial_number)
-        return (self.c_inf - self.c_0) * self.i_c / (self.i_c + inertial_number) ** 2
-
-    __call__ = value
+    def _form(self) -> tuple[Any, Any, Any]:
+        """(c_0, c_∞, I_c): c(I) = c_0 + (c_∞ − c_0) I/(I_c + I),
+        dc/dI = (c_∞ − c_0) I_c/(I_c + I)²."""
+        return self.c_0, self.c_inf, self.i_c
 
 
 @dataclass(frozen=True)
-class MuI:
+class MuI(_SaturatingForm):
     """The μ(I) friction law of Jop, Forterre & Pouliquen (2006, Nature 441:727; docs/theory).
 
     μ(I) = μ_s + (μ_2 − μ_s) / (I_0/I + 1), written here as μ_s + (μ_2 − μ_s) I/(I_0 + I),
@@ -174,12 +195,8 @@ class MuI:
     mu_2: float
     i_0: float
 
-    depends_on_inertial_number = True
-
     def __post_init__(self):
-        for name in ("mu_s", "mu_2", "i_0"):
-            if not np.isfinite(getattr(self, name)):
-                raise InputError(name, getattr(self, name), "a finite number")
+        _check_finite(self, ("mu_s", "mu_2", "i_0"))
         if self.mu_s < 0:
             raise InputError("mu_s", self.mu_s, "mu_s >= 0")
         if not self.mu_2 > self.mu_s:
@@ -187,15 +204,10 @@ class MuI:
         if not self.i_0 > 0:
             raise InputError("i_0", self.i_0, "i_0 > 0")
 
-    def value(self, inertial_number: Any) -> Any:
-        """μ(I) (dimensionless); I >= 0 (I = inf gives μ_2)."""
-        _check_inertial_number(inertial_number)
-        return self.mu_s + (self.mu_2 - self.mu_s) * inertial_number / (self.i_0 + inertial_number)
-
-    def derivative(self, inertial_number: Any) -> Any:
-        """dμ/dI = (μ_2 − μ_s) I_0 / (I_0 + I)²."""
-        _check_inertial_number(inertial_number)
-        return (self.mu_2 - self.mu_s) * self.i_0 / (self.i_0 + inertial_number) ** 2
+    def _form(self) -> tuple[Any, Any, Any]:
+        """(μ_s, μ_2, I_0): μ(I) for I >= 0 (I = inf gives μ_2), dμ/dI = (μ_2 − μ_s) I_0/(I_0 + I)²
+        (dimensionless)."""
+        return self.mu_s, self.mu_2, self.i_0
 
     def inverse(self, friction: Any) -> Any:
         """I(μ) = I_0 (μ − μ_s)/(μ_2 − μ), defined only for μ_s <= μ < μ_2.
@@ -215,8 +227,7 @@ class MuI:
         result = self.i_0 * (mu - self.mu_s) / (self.mu_2 - mu)
         return float(result) if result.ndim == 0 else result
 
-    friction = value
-    __call__ = value
+    friction = _SaturatingForm.value
 
     @classmethod
     def from_angles(cls, static_angle_deg: float, limiting_angle_deg: float, i_0: float) -> MuI:
