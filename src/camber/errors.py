@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["CamberError", "InputError", "ConvergenceError"]
+__all__ = ["CamberError", "InputError", "ConvergenceError", "check_positive"]
 
 
 class CamberError(Exception):
@@ -47,6 +47,26 @@ class InputError(CamberError, ValueError):
         self.where = where
         location = f" ({where})" if where else ""
         super().__init__(f"{field}{location}: got {_short(value)}; allowed: {allowed}")
+
+
+def check_positive(field: str, value: Any, unit: str | None = None) -> float:
+    """``value`` as a float if it is a finite number > 0, else an :class:`InputError` naming
+    ``field`` (and the ``unit`` in what is allowed, when given).
+
+    Examples
+    --------
+    >>> check_positive("depth", 0.01, "m")
+    0.01
+    >>> check_positive("depth", -1.0, "m")
+    Traceback (most recent call last):
+    ...
+    camber.errors.InputError: depth: got -1.0; allowed: a finite number > 0 (m)
+    """
+    import numpy as np
+
+    if not (np.isfinite(value) and value > 0):
+        raise InputError(field, value, "a finite number > 0" + (f" ({unit})" if unit else ""))
+    return float(value)
 
 
 class ConvergenceError(CamberError, RuntimeError):

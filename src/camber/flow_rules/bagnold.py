@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from camber.errors import InputError
+from camber.errors import InputError, check_positive
 from camber.rheology import MuI
 
 __all__ = ["BagnoldFlow", "BAGNOLD_SHAPE_EXPONENT", "STANDARD_GRAVITY"]
@@ -36,12 +36,6 @@ __all__ = ["BagnoldFlow", "BAGNOLD_SHAPE_EXPONENT", "STANDARD_GRAVITY"]
 BAGNOLD_SHAPE_EXPONENT = 1.5
 #: g (m s⁻²) used throughout camber.flow_rules and camber.channel unless given.
 STANDARD_GRAVITY = 9.81
-
-
-def _positive(name: str, value: float, unit: str) -> float:
-    if not (np.isfinite(value) and value > 0):
-        raise InputError(name, value, f"a finite number > 0 ({unit})")
-    return float(value)
 
 
 @dataclass(frozen=True)
@@ -87,8 +81,8 @@ class BagnoldFlow:
     def __post_init__(self):
         if not isinstance(self.friction, MuI):
             raise InputError("friction", self.friction, "a camber.rheology.MuI law")
-        _positive("grain_diameter", self.grain_diameter, "m")
-        _positive("gravity", self.gravity, "m/s^2")
+        check_positive("grain_diameter", self.grain_diameter, "m")
+        check_positive("gravity", self.gravity, "m/s^2")
         if not (np.isfinite(self.volume_fraction) and 0 < self.volume_fraction < 1):
             raise InputError("volume_fraction", self.volume_fraction, "0 < phi < 1")
         if not (np.isfinite(self.slope) and 0 < self.slope < np.pi / 2):
@@ -142,7 +136,7 @@ class BagnoldFlow:
     def pressure(self, y: Any, depth: float, grain_density: float) -> Any:
         """p = φ ρ_s g cos θ (h − y)/(1 − N2) (Pa), the paper's p (Eq. 10–11)."""
         h = self._check_depth(depth)
-        _positive("grain_density", grain_density, "kg/m^3")
+        check_positive("grain_density", grain_density, "kg/m^3")
         return (self.volume_fraction * grain_density * self.gravity * np.cos(self.slope)
                 * (h - np.asarray(y, dtype=float)) / (1.0 - self.second_normal_stress_difference))
 
@@ -183,7 +177,7 @@ class BagnoldFlow:
 
     def mass_flux_per_width(self, depth: Any, grain_density: float) -> Any:
         """ρ_s φ h ū (kg m⁻¹ s⁻¹)."""
-        _positive("grain_density", grain_density, "kg/m^3")
+        check_positive("grain_density", grain_density, "kg/m^3")
         return grain_density * self.volume_fraction * self.volume_flux_per_width(depth)
 
     def depth_from_froude_number(self, froude_number: Any) -> Any:

@@ -34,15 +34,9 @@ from typing import Any
 
 import numpy as np
 
-from camber.errors import InputError
+from camber.errors import InputError, check_positive
 
 __all__ = ["FlowRule", "HystereticFriction", "inertial_number_scale_from_flow_rule"]
-
-
-def _finite_positive(name: str, value: float, unit: str) -> float:
-    if not (np.isfinite(value) and value > 0):
-        raise InputError(name, value, f"a finite number > 0 ({unit})")
-    return float(value)
 
 
 def inertial_number_scale_from_flow_rule(beta: float, length: float, grain_diameter: float,
@@ -81,9 +75,9 @@ def inertial_number_scale_from_flow_rule(beta: float, length: float, grain_diame
         raise InputError("gamma", gamma, "0: I_0 = 5 beta d/(2 L sqrt(phi)) maps the Pouliquen "
                          "rule Fr = beta h/h_stop only; Fr = beta h/h_stop - Gamma with "
                          "Gamma != 0 has no mu(I) (Bagnold) equivalent")
-    _finite_positive("beta", beta, "dimensionless")
-    _finite_positive("length", length, "m")
-    _finite_positive("grain_diameter", grain_diameter, "m")
+    check_positive("beta", beta, "dimensionless")
+    check_positive("length", length, "m")
+    check_positive("grain_diameter", grain_diameter, "m")
     if not (np.isfinite(volume_fraction) and 0 < volume_fraction < 1):
         raise InputError("volume_fraction", volume_fraction, "0 < phi < 1")
     return 5.0 * beta * grain_diameter / (2.0 * length * np.sqrt(volume_fraction))
@@ -131,8 +125,8 @@ class FlowRule:
         if not self.limiting_angle > self.static_angle:
             raise InputError("limiting_angle", self.limiting_angle,
                              f"> static_angle = {self.static_angle} rad (zeta2 > zeta1)")
-        _finite_positive("beta", self.beta, "dimensionless")
-        _finite_positive("length", self.length, "m")
+        check_positive("beta", self.beta, "dimensionless")
+        check_positive("length", self.length, "m")
         if not (np.isfinite(self.gamma) and self.gamma >= 0):
             raise InputError("gamma", self.gamma, "a finite number >= 0")
 
@@ -249,9 +243,9 @@ class HystereticFriction:
         if not (np.isfinite(self.start_angle) and z1 < self.start_angle < np.pi / 2):
             raise InputError("start_angle", self.start_angle,
                              f"zeta1 = {z1:.6g} rad < zeta3 < pi/2 (static friction above dynamic)")
-        _finite_positive("intermediate_froude_number", self.intermediate_froude_number,
+        check_positive("intermediate_froude_number", self.intermediate_froude_number,
                          "dimensionless")
-        _finite_positive("exponent", self.exponent, "dimensionless")
+        check_positive("exponent", self.exponent, "dimensionless")
 
     def static(self, depth: Any) -> Any:
         """μ_S(h) = tan ζ3 + (tan ζ2 − tan ζ1)/(1 + h/L) (dimensionless)."""

@@ -15,15 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from camber.errors import InputError
+from camber.errors import InputError, check_positive
 
 __all__ = ["inertial_number", "equation_of_state_pressure", "equation_of_state_function"]
-
-
-def _positive(name: str, value: float) -> float:
-    if not (np.isfinite(value) and value > 0):
-        raise InputError(name, value, "a finite number > 0")
-    return float(value)
 
 
 def inertial_number(shear_rate: Any, pressure: Any, grain_diameter: float,
@@ -35,8 +29,8 @@ def inertial_number(shear_rate: Any, pressure: Any, grain_diameter: float,
     >>> round(float(inertial_number(10.0, 100.0, 1e-3, 2500.0)), 12)
     0.05
     """
-    d = _positive("grain_diameter", grain_diameter)
-    rho_s = _positive("grain_density", grain_density)
+    d = check_positive("grain_diameter", grain_diameter)
+    rho_s = check_positive("grain_density", grain_density)
     g = np.asarray(shear_rate, dtype=float)
     p = np.asarray(pressure, dtype=float)
     if np.any(p < 0):
@@ -50,14 +44,14 @@ def inertial_number(shear_rate: Any, pressure: Any, grain_diameter: float,
 def equation_of_state_pressure(shear_rate: Any, grain_diameter: float, bulk_density: float,
                                f_of_phi: Any) -> Any:
     """Paper Eq. 2: p = d² |A|² ρ f(φ) (Pa), ρ the bulk density, f(φ) dimensionless."""
-    d = _positive("grain_diameter", grain_diameter)
-    rho = _positive("bulk_density", bulk_density)
+    d = check_positive("grain_diameter", grain_diameter)
+    rho = check_positive("bulk_density", bulk_density)
     return d**2 * np.asarray(shear_rate, dtype=float) ** 2 * rho * np.asarray(f_of_phi, dtype=float)
 
 
 def equation_of_state_function(inertial_number_: Any, packing_fraction: float) -> Any:
     """f(φ) of Eq. 2 that reproduces I = d|A|/sqrt(p/ρ_s): f = 1/(φ I²) (see module note)."""
-    phi = _positive("packing_fraction", packing_fraction)
+    phi = check_positive("packing_fraction", packing_fraction)
     if phi > 1:
         raise InputError("packing_fraction", phi, "0 < phi <= 1")
     i = np.asarray(inertial_number_, dtype=float)

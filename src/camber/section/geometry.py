@@ -24,20 +24,39 @@ from typing import Any
 
 import numpy as np
 
-from camber.errors import InputError
+from camber.errors import InputError, check_positive
 
 __all__ = ["Rectangle", "Semicircle", "Parabola", "Tabulated", "Grading", "SectionGrid",
            "refine_nodal_values"]
 
 
-def _positive(name: str, value: float) -> float:
-    if not (np.isfinite(value) and value > 0):
-        raise InputError(name, value, "a finite number > 0")
-    return float(value)
+@dataclass(frozen=True)
+class _WidthAndDepth:
+    """A shape given by its width W and its largest depth D (m), both > 0, with the columns
+    spaced uniformly across W (z from −W/2 to W/2): the common part of :class:`Rectangle` and
+    :class:`Parabola`."""
+
+    width: float
+    depth: float
+
+    def __post_init__(self):
+        check_positive("width", self.width)
+        check_positive("depth", self.depth)
+
+    @property
+    def max_depth(self) -> float:
+        return float(self.depth)
+
+    def column_map(self, zeta: Any) -> np.ndarray:
+        """z(ζ) (m) of the computational coordinate ζ ∈ [0, 1]: uniform."""
+        return self.width * (np.asarray(zeta, dtype=float) - 0.5)
+
+    def column_positions(self, nz: int) -> np.ndarray:
+        return np.linspace(-self.width / 2, self.width / 2, nz + 1)
 
 
 @dataclass(frozen=True)
-class Rectangle:
+class Rectangle(_WidthAndDepth):
     """Rectangular open channel: bed y = 0, walls z = ±W/2, surface y = D.
 
     Parameters
@@ -51,31 +70,17 @@ class Rectangle:
         friction (wall shear stress μ_w p opposing the slip, as in Jop, Forterre & Pouliquen 2005).
     """
 
-    width: float
-    depth: float
     wall_friction: float | None = None
 
     def __post_init__(self):
-        _positive("width", self.width)
-        _positive("depth", self.depth)
+        super().__post_init__()
         if self.wall_friction is not None and not (np.isfinite(self.wall_friction)
                                                    and self.wall_friction >= 0):
             raise InputError("wall_friction", self.wall_friction, "None or a number >= 0")
 
-    @property
-    def max_depth(self) -> float:
-        return float(self.depth)
-
     def bed_depth(self, z: Any) -> np.ndarray:
         """b(z) (m)."""
         return np.full(np.shape(z), float(self.depth))
-
-    def column_map(self, zeta: Any) -> np.ndarray:
-        """z(ζ) (m) of the computational coordinate ζ ∈ [0, 1]: uniform."""
-        return self.width * (np.asarray(zeta, dtype=float) - 0.5)
-
-    def column_positions(self, nz: int) -> np.ndarray:
-        return np.linspace(-self.width / 2, self.width / 2, nz + 1)
 
 
 @dataclass(frozen=True)
@@ -95,7 +100,7 @@ class Semicircle:
     column_spacing: str = "arc"
 
     def __post_init__(self):
-        _positive("radius", self.radius)
+        check_positive("radius", self.radius)
         if self.column_spacing not in ("arc", "uniform"):
             raise InputError("column_spacing", self.column_spacing, "'arc' or 'uniform'")
 
@@ -128,31 +133,14 @@ class Semicircle:
 
 
 @dataclass(frozen=True)
-class Parabola:
-    """Parabolic channel: b(z) = D (1 − (2z/W)²), no side walls."""
+class Parabola(_WidthAndDepth):
+    """Parabolic channel: b(z) = D (1 − (2z/W)²), no side walls (width W, depth D in m)."""
 
-    width: float
-    depth: float
     wall_friction: None = None
-
-    def __post_init__(self):
-        _positive("width", self.width)
-        _positive("depth", self.depth)
-
-    @property
-    def max_depth(self) -> float:
-        return float(self.depth)
 
     def bed_depth(self, z: Any) -> np.ndarray:
         z = np.asarray(z, dtype=float)
         return np.clip(self.depth * (1 - (2 * z / self.width) ** 2), 0.0, None)
-
-    def column_map(self, zeta: Any) -> np.ndarray:
-        """z(ζ) (m): uniform."""
-        return self.width * (np.asarray(zeta, dtype=float) - 0.5)
-
-    def column_positions(self, nz: int) -> np.ndarray:
-        return np.linspace(-self.width / 2, self.width / 2, nz + 1)
 
 
 @dataclass(frozen=True)
