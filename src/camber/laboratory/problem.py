@@ -17,7 +17,7 @@ Every bad value raises :class:`camber.errors.InputError` naming the field.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
@@ -25,6 +25,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 from camber.channel.problem import ChannelProblem, inertial_number_of_slope
 from camber.errors import InputError
 from camber.materials import Material, load_material
+from camber.models.contract import integer_at_least
 from camber.units import parse_quantity
 
 __all__ = ["LaboratoryInput", "LaboratoryProblem", "build_problem", "laboratory_problem"]
@@ -41,15 +42,8 @@ class LaboratoryInput(BaseModel):
     model: Literal["erodible", "levee"] = "erodible"
     n2: float | Literal["material"] = "material"
     erodible_layer: str = "h_stop"
-    nodes: int = 200
+    nodes: Annotated[int, integer_at_least(8)] = 200
     margin: float = 0.25
-
-    @field_validator("nodes")
-    @classmethod
-    def _nodes(cls, v):
-        if v < 8:
-            raise ValueError("must be an integer >= 8")
-        return v
 
     @field_validator("margin")
     @classmethod

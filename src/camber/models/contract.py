@@ -23,17 +23,30 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
 
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import AfterValidator, BaseModel, ConfigDict, ValidationError
 
 from camber.errors import InputError
 
-__all__ = ["Inputs", "Solution", "Model", "input_error"]
+__all__ = ["Inputs", "Solution", "Model", "input_error", "integer_at_least"]
 
 
 class Inputs(BaseModel):
     """Base class of a model's input schema: unknown fields are errors; values are frozen."""
 
     model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
+
+
+def integer_at_least(minimum: int) -> AfterValidator:
+    """The pydantic check of a whole-number field with a lower bound, for ``Annotated[int,
+    integer_at_least(n)]``: a value below ``minimum`` is refused with "must be an integer >= n"
+    (which :func:`input_error` turns into the InputError naming the field)."""
+
+    def check(value: int) -> int:
+        if value < minimum:
+            raise ValueError(f"must be an integer >= {minimum}")
+        return value
+
+    return AfterValidator(check)
 
 
 @runtime_checkable

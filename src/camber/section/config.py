@@ -59,18 +59,18 @@ from __future__ import annotations
 from contextlib import contextmanager
 from pathlib import Path
 from types import SimpleNamespace
-from typing import Any, ClassVar, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import (
     BaseModel,
     ConfigDict,
     StrictBool,
     ValidationError,
-    field_validator,
     model_validator,
 )
 
 from camber.errors import InputError
+from camber.models.contract import integer_at_least
 from camber.rheology.coefficients import as_law, check_second_normal_stress_difference
 from camber.units import parse_quantity
 
@@ -212,8 +212,8 @@ MAX_GRID_NODES = 20_000_000
 
 
 class Grid(_Strict):
-    nz: int
-    ny: int
+    nz: Annotated[int, integer_at_least(2)]
+    ny: Annotated[int, integer_at_least(2)]
     grading: str | dict[str, Any] = "uniform"
 
     def grading_spec(self):
@@ -240,13 +240,6 @@ class Grid(_Strict):
         except InputError as exc:  # name the TOML key: grid.grading.<key>
             raise InputError(f"grid.{exc.field}", exc.value, exc.allowed) from None
 
-    @field_validator("nz", "ny")
-    @classmethod
-    def _at_least_two(cls, v):
-        if v < 2:
-            raise ValueError("must be an integer >= 2")
-        return v
-
     @model_validator(mode="after")
     def _not_enormous(self):
         nodes = (self.nz + 1) * (self.ny + 1)
@@ -261,7 +254,7 @@ class Solver(_Strict):
 
     tolerance: float = 1e-10
     linear_solver: Literal["auto", "lu", "amg"] = "auto"
-    max_iterations: int = 80
+    max_iterations: Annotated[int, integer_at_least(1)] = 80
     newton: Literal["primal_dual", "exact"] = "primal_dual"
     error_estimate: StrictBool = True
 
@@ -274,12 +267,6 @@ class Solver(_Strict):
                                  max_iterations=self.max_iterations, newton=self.newton,
                                  verbose=verbose, error_estimate=self.error_estimate)
 
-    @field_validator("max_iterations")
-    @classmethod
-    def _positive(cls, v):
-        if v < 1:
-            raise ValueError("must be an integer >= 1")
-        return v
 
 
 class Secondary(_Strict):
