@@ -35,17 +35,19 @@ import scipy.sparse as sp
 
 from camber.section.geometry import SectionGrid
 
-__all__ = ["ElementOperators", "effective_viscosity"]
+__all__ = ["ElementOperators", "effective_viscosity", "GAUSS_POINTS", "bilinear_shape"]
 
 _G = 1.0 / np.sqrt(3.0)
-_QP = np.array([[-_G, -_G], [_G, -_G], [_G, _G], [-_G, _G]])  # (ξ, η) Gauss points
+#: the 2 × 2 Gauss points (ξ, η) of the reference cell [−1, 1]², one row each (weights 1)
+GAUSS_POINTS = np.array([[-_G, -_G], [_G, -_G], [_G, _G], [-_G, _G]])
 # local node order: 0 (i, j), 1 (i, j+1), 2 (i+1, j+1), 3 (i+1, j); ξ along j, η along i
 _XI = np.array([-1.0, 1.0, 1.0, -1.0])
 _ETA = np.array([-1.0, -1.0, 1.0, 1.0])
 
 
-def _shape(xi: np.ndarray, eta: np.ndarray):
-    """Bilinear shape functions and their reference derivatives at points (ξ, η)."""
+def bilinear_shape(xi: np.ndarray, eta: np.ndarray):
+    """Bilinear shape functions N_a and their reference derivatives dN_a/dξ, dN_a/dη at points
+    (ξ, η) of [−1, 1]² (a trailing axis of the 4 local nodes, in the order above)."""
     xi = np.asarray(xi)[..., None]
     eta = np.asarray(eta)[..., None]
     n = 0.25 * (1 + _XI * xi) * (1 + _ETA * eta)
@@ -179,7 +181,7 @@ class ElementOperators:
         nodes_t = np.stack([base, base + 1, base + ncols + 1, base + ncols])  # (4, e)
         zn = grid.z.ravel()[nodes_t]  # (a, e)
         yn = grid.y.ravel()[nodes_t]
-        n, dxi, deta = _shape(_QP[:, 0], _QP[:, 1])  # (q, a)
+        n, dxi, deta = bilinear_shape(GAUSS_POINTS[:, 0], GAUSS_POINTS[:, 1])  # (q, a)
         z_xi = np.einsum("qa,ae->qe", dxi, zn)  # (q, e)
         z_eta = np.einsum("qa,ae->qe", deta, zn)
         y_xi = np.einsum("qa,ae->qe", dxi, yn)

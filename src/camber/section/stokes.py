@@ -14,7 +14,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from camber.errors import ConvergenceError
-from camber.section.discretisation import _QP, _shape
+from camber.section.discretisation import GAUSS_POINTS, bilinear_shape
 from camber.section.geometry import SectionGrid
 
 __all__ = ["stokes_solve", "saddle_solve", "pressure_node_dofs", "pressure_basis",
@@ -45,9 +45,9 @@ def pressure_basis(grid: SectionGrid) -> tuple[np.ndarray, np.ndarray, int]:
     a, c = fi % 2, fj % 2
     dofs = np.stack([node_dof[ci, cj], node_dof[ci, cj + 1], node_dof[ci + 1, cj + 1],
                      node_dof[ci + 1, cj]], axis=-1).reshape(-1, 4)
-    xi = 0.5 * (_QP[None, :, 0] + (2 * c.reshape(-1, 1) - 1))
-    eta = 0.5 * (_QP[None, :, 1] + (2 * a.reshape(-1, 1) - 1))
-    values, _, _ = _shape(xi, eta)
+    xi = 0.5 * (GAUSS_POINTS[None, :, 0] + (2 * c.reshape(-1, 1) - 1))
+    eta = 0.5 * (GAUSS_POINTS[None, :, 1] + (2 * a.reshape(-1, 1) - 1))
+    values, _, _ = bilinear_shape(xi, eta)
     return dofs, values, int(node_dof.max()) + 1
 
 
