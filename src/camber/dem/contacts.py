@@ -1,11 +1,13 @@
 """The contact model camber's DEM inputs share (``camber dem shear``, ``camber dem chute``).
 
 :class:`ContactParameters` holds what every run shares: the grains, the contact model and the time
-step it sets (sampling blocks of a whole number of steps, each no longer than t_c/50 by default).
-Hookean normal spring k_n with normal damping set by the coefficient of restitution e, linear
-tangential spring with history k_t and Coulomb friction μ_p (LAMMPS ``pair_style granular``:
-``hooke`` / ``linear_history`` / ``damping coeff_restitution``); no rolling resistance. Stiffness
-is in the run's reduced units (k_n/(P₀ d) for shear, k_n/(ρ_s g d²) for the chute).
+step it sets (a sampling block is a whole number of steps, each no longer than t_c/50 by default).
+
+The contact model: Hookean normal spring k_n with normal damping set by the coefficient of
+restitution e, linear tangential spring with history k_t and Coulomb friction μ_p (LAMMPS
+``pair_style granular``: ``hooke`` / ``linear_history`` / ``damping coeff_restitution``); no
+rolling resistance. Stiffness is in the run's reduced units (k_n/(P₀ d) for shear, k_n/(ρ_s g d²)
+for the chute).
 """
 
 from __future__ import annotations
