@@ -36,18 +36,12 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from camber.dem.contacts import (
-    check_parameters,
-    contact_checks,
-    contact_time,
-    granular_model,
-    granular_pair_commands,
-)
-from camber.dem.lammps_engine import new_lammps
+from camber.dem.contacts import ContactParameters, granular_model, lammps_preamble
+from camber.dem.lammps_engine import lammps_instance
 
 __all__ = ["ChuteParameters", "ChuteRun", "chute_input", "run_chute", "BASE_TOP",
            "NOMINAL_VOLUME_FRACTION"]
@@ -60,7 +54,7 @@ _SUMS = 16
 
 
 @dataclass(frozen=True)
-class ChuteParameters:
+class ChuteParameters(ContactParameters):
     """One chute run, in reduced units (d = ρ_s = g = 1).
 
     Attributes
@@ -73,20 +67,16 @@ class ChuteParameters:
         Lx and Lz of the periodic base (d).
     duration
         Simulated time from the release (units (d/g)^½).
-    seed
-        Random seed (positions, diameters).
-    friction, restitution, polydispersity, tangential_stiffness_ratio
-        As in :class:`camber.dem.shear.ShearParameters`.
+    seed, friction, restitution, polydispersity, tangential_stiffness_ratio, steps_per_contact
+        The grains and contacts (:class:`camber.dem.contacts.ContactParameters`; keyword-only).
     stiffness
-        κ = k_n/(ρ_s g d²) (2·10⁵, the value of Silbert et al. 2001).
+        κ = k_n/(ρ_s g d²) (2·10⁵, the value of Silbert et al. 2001; keyword-only).
     block_time
         Duration of one sampling block.
     bin_height
         Thickness of a depth bin (d).
     base_density
         Volume fraction of the random base slab (before placement failures).
-    steps_per_contact
-        Time steps per binary contact time t_c.
     """
 
     slope: float
@@ -94,19 +84,13 @@ class ChuteParameters:
     base_length: float = 20.0
     base_width: float = 10.0
     duration: float = 200.0
-    seed: int = 1
-    friction: float = 0.5
-    restitution: float = 0.5
-    polydispersity: float = 0.1
-    stiffness: float = 2.0e5
-    tangential_stiffness_ratio: float = 2.0 / 7.0
+    stiffness: float = field(default=2.0e5, kw_only=True)
     block_time: float = 1.0
     bin_height: float = 1.0
     base_density: float = 0.35
-    steps_per_contact: float = 50.0
 
-    def __post_init__(self):
-        checks = [
+    def own_checks(self) -> list[tuple]:
+        return [
             ("slope", self.slope, 0 < self.slope < 60, "0 < slope < 60 degrees"),
             ("height", self.height, 2 <= self.height <= 200, "2 <= height <= 200 (d)"),
             ("base_length", self.base_length, self.base_length >= 3, ">= 3 (d)"),
@@ -118,9 +102,7 @@ class ChuteParameters:
              "0.2 <= bin_height <= height/2"),
             ("base_density", self.base_density, 0.1 <= self.base_density <= 0.4,
              "0.1 <= base_density <= 0.4"),
-            *contact_checks(self),
         ]
-        check_parameters(checks)
 
     @property
     def mean_grain_volume(self) -> float:
@@ -134,24 +116,9 @@ class ChuteParameters:
                          * self.base_width / self.mean_grain_volume))
 
     @property
-    def _raw_steps(self) -> float:
-        dt_max = contact_time(self.stiffness, self.restitution) / self.steps_per_contact
-        return self.block_time / dt_max
-
-    @property
-    def sample_every(self) -> int:
-        """Steps between two samples inside a block (about 50 samples per block)."""
-        return max(1, int(self._raw_steps // 50))
-
-    @property
-    def block_steps(self) -> int:
-        """Time steps of a block: the fewest multiple of :attr:`sample_every` with a step no
-        longer than t_c/steps_per_contact."""
-        return self.sample_every * math.ceil(self._raw_steps / self.sample_every - 1e-9)
-
-    @property
-    def timestep(self) -> float:
-        return self.block_time / self.block_steps
+    def block_duration(self) -> float:
+        """The sampling block, :attr:`block_time`."""
+        return self.block_time
 
     @property
     def blocks(self) -> int:
@@ -198,18 +165,13 @@ def chute_input(params: ChuteParameters) -> list[str]:
     """The LAMMPS commands of the set-up up to the release (module docstring)."""
     p = params
     lx, lz = p.base_length, p.base_width
-    lo, hi = 1.0 - p.polydispersity, 1.0 + p.polydispersity
+    hi = p.largest_diameter
     gas_top = BASE_TOP + 0.5 + p.height * NOMINAL_VOLUME_FRACTION / INITIAL_VOLUME_FRACTION
     base_count = int(p.base_density * lx * lz * 1.5 / p.mean_grain_volume)
     theta = math.radians(p.slope)
     model = granular_model(p.stiffness, p.restitution, p.friction, p.tangential_stiffness_ratio)
     return [
-        "units lj",
-        "atom_style sphere",
-        "dimension 3",
-        "boundary p fm p",
-        "newton off",
-        "comm_modify vel yes",
+        *lammps_preamble("p fm p"),
         f"region box block 0 {lx!r} 0 {gas_top + 1.0!r} 0 {lz!r} units box",
         "create_box 2 box",
         f"region base_slab block 0 {lx!r} 0.5 {BASE_TOP!r} 0 {lz!r} units box",
@@ -218,13 +180,7 @@ def chute_input(params: ChuteParameters) -> list[str]:
         f"create_atoms 1 random {p.particles} {p.seed} gas overlap {hi!r} maxtry 1000",
         "group base type 2",
         "group flow type 1",
-        f"variable diameter atom {lo!r}+{hi - lo!r}*random(0,1,{p.seed + 1})",
-        "set group all diameter v_diameter",
-        "set group all density 1.0",
-        *granular_pair_commands(p.stiffness, p.restitution, p.friction,
-                                p.tangential_stiffness_ratio),
-        f"timestep {p.timestep!r}",
-        "neighbor 0.2 bin",
+        *p.grain_commands(),
         "neigh_modify delay 0 every 1 check yes exclude type 2 2",
         "fix integrate flow nve/sphere",
         "fix frozen base freeze",
@@ -258,11 +214,9 @@ def run_chute(params: ChuteParameters, progress: Callable[[int, int], None] | No
 
     ``progress(done_blocks, total_blocks)`` is called after each block.
     """
-    own = lmp is None
-    lmp = new_lammps() if own else lmp
-    started = time.perf_counter()
     p = params
-    try:
+    with lammps_instance(lmp) as lmp:
+        started = time.perf_counter()
         setup = chute_input(p)
         lmp.commands_list(setup)
         lmp.command("variable nflow equal count(flow)")
@@ -285,6 +239,3 @@ def run_chute(params: ChuteParameters, progress: Callable[[int, int], None] | No
                         bin_volume=p.base_length * p.bin_height * p.base_width,
                         base_grains=base_grains, seconds=time.perf_counter() - started,
                         atom_steps=p.blocks * p.block_steps * (n_flow + base_grains))
-    finally:
-        if own:
-            lmp.close()

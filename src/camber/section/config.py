@@ -59,23 +59,36 @@ from __future__ import annotations
 from contextlib import contextmanager
 from pathlib import Path
 from types import SimpleNamespace
-from typing import Any, ClassVar, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import (
     BaseModel,
     ConfigDict,
     StrictBool,
     ValidationError,
-    field_validator,
     model_validator,
 )
 
 from camber.errors import InputError
+from camber.models.contract import integer_at_least
 from camber.rheology.coefficients import as_law, check_second_normal_stress_difference
 from camber.units import parse_quantity
 
 __all__ = ["SectionConfig", "load_config", "quantity", "check_pressure_fixed_point",
-           "PRESSURE_FIXED_POINT_LIMIT"]
+           "PRESSURE_FIXED_POINT_LIMIT", "GLASS_BEADS_RHEOLOGY"]
+
+#: The ``[rheology]`` keys of the glass beads of camber's benchmarks, examples and tests, to follow
+#: a ``law = "mu_i"`` or ``law = "granular_second_order"`` line: μ(I) of Jop, Forterre & Pouliquen
+#: (2005) as μ_s = tan 20.9°, μ_2 = tan 32.76° (four places), I_0 = 0.279, d = 0.53 mm; grain
+#: density 2500 kg/m³ (typical of glass) and bulk density 1500 kg/m³ (illustrative, φ ρ_s with
+#: φ = 0.6).
+GLASS_BEADS_RHEOLOGY = """density = "1500 kg/m^3"
+mu_s = 0.3819
+mu_2 = 0.6435
+i_0 = 0.279
+grain_diameter = "0.53 mm"
+grain_density = "2500 kg/m^3"
+"""
 
 #: The bed-normal pressure p − n_y² N2(I) p = P_lith is solved by the fixed point
 #: p ← P_lith + n_y² N2(I) p (:func:`camber.section.pressure.pressure_and_shear_stress`: at most
@@ -199,8 +212,8 @@ MAX_GRID_NODES = 20_000_000
 
 
 class Grid(_Strict):
-    nz: int
-    ny: int
+    nz: Annotated[int, integer_at_least(2)]
+    ny: Annotated[int, integer_at_least(2)]
     grading: str | dict[str, Any] = "uniform"
 
     def grading_spec(self):
@@ -227,13 +240,6 @@ class Grid(_Strict):
         except InputError as exc:  # name the TOML key: grid.grading.<key>
             raise InputError(f"grid.{exc.field}", exc.value, exc.allowed) from None
 
-    @field_validator("nz", "ny")
-    @classmethod
-    def _at_least_two(cls, v):
-        if v < 2:
-            raise ValueError("must be an integer >= 2")
-        return v
-
     @model_validator(mode="after")
     def _not_enormous(self):
         nodes = (self.nz + 1) * (self.ny + 1)
@@ -248,7 +254,7 @@ class Solver(_Strict):
 
     tolerance: float = 1e-10
     linear_solver: Literal["auto", "lu", "amg"] = "auto"
-    max_iterations: int = 80
+    max_iterations: Annotated[int, integer_at_least(1)] = 80
     newton: Literal["primal_dual", "exact"] = "primal_dual"
     error_estimate: StrictBool = True
 
@@ -261,12 +267,6 @@ class Solver(_Strict):
                                  max_iterations=self.max_iterations, newton=self.newton,
                                  verbose=verbose, error_estimate=self.error_estimate)
 
-    @field_validator("max_iterations")
-    @classmethod
-    def _positive(cls, v):
-        if v < 1:
-            raise ValueError("must be an integer >= 1")
-        return v
 
 
 class Secondary(_Strict):
