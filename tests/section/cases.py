@@ -1,8 +1,9 @@
 """The set-up the section tests share (docs/numerics/section.md §3, §5).
 
 The 25° slope, solver options without progress output, the glass-bead bulk density, the
-Newtonian test fluid, and the singular μ(I) case of §3 with the grading that restores order 2
-on it.
+Newtonian test fluid, the singular μ(I) case of §3 with the grading that restores order 2
+on it, and the TOML head of the smooth parabolic channel (200 mm × 10 mm at 25°, W/h = 20) of
+the command-line tests.
 """
 
 import numpy as np
@@ -13,6 +14,16 @@ from camber.section.geometry import Grading
 from tests.laws import GRAIN_DENSITY, PACKING, mu_i_law
 
 QUIET = SolverOptions(verbose=False)
+PARABOLA_CHANNEL_TOML = """\
+[geometry]
+shape = "parabola"
+width = "200 mm"
+depth = "10 mm"
+[flow]
+slope = "25 deg"
+[rheology]
+law = "granular_second_order"
+"""
 SLOPE = np.radians(25)
 RHO = PACKING * GRAIN_DENSITY  # bulk density φ ρ_s of the glass beads, 1500 kg/m³
 NEWTONIAN = NewtonianFluid(viscosity=1.3)  # Pa s

@@ -15,6 +15,7 @@ from camber.section.geometry import Parabola, Rectangle, Semicircle, Tabulated
 from camber.section.physical_regime import flow_regime
 from camber.section.solver import SectionProblem, solve_section
 from tests.hostile.inputs import SECTION_MU_I_TOML, SECTION_TOML
+from tests.section.cases import PARABOLA_CHANNEL_TOML
 
 pytestmark = [pytest.mark.analytic, pytest.mark.cli]
 
@@ -87,15 +88,7 @@ law = "constant"
 value = { value = 0.6, provenance = "assumed", reference = "illustrative" }
 """
 
-FALLING_N2_SECTION = """\
-[geometry]
-shape = "parabola"
-width = "200 mm"
-depth = "10 mm"
-[flow]
-slope = "25 deg"
-[rheology]
-law = "granular_second_order"
+FALLING_N2_SECTION = PARABOLA_CHANNEL_TOML + """\
 material = "{material}"
 density = "1450 kg/m^3"
 [grid]

@@ -21,21 +21,13 @@ import xarray as xr
 
 from camber.cli import main
 from camber.section.config import GLASS_BEADS_RHEOLOGY
+from tests.section.cases import PARABOLA_CHANNEL_TOML
 
 pytestmark = pytest.mark.cli
 
 # granular second-order fluid (Eq. 1, μ(I) of JFP 2005 glass beads [S2], constant N2 < 0) in a
 # smooth parabolic channel, W/h = 20; 32 × 8 part-1 cells
-CONFIG = """
-[geometry]
-shape = "parabola"
-width = "200 mm"
-depth = "10 mm"
-[flow]
-slope = "25 deg"
-[rheology]
-law = "granular_second_order"
-""" + GLASS_BEADS_RHEOLOGY + """n2 = -0.02
+CONFIG = PARABOLA_CHANNEL_TOML + GLASS_BEADS_RHEOLOGY + """n2 = -0.02
 [grid]
 nz = 32
 ny = 8
