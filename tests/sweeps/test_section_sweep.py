@@ -6,19 +6,13 @@ import pytest
 
 from camber.errors import InputError
 from camber.sweeps import parse_spec, run_sweep
-from camber.sweeps.models.section import MODEL
+from camber.sweeps.models.section import MODEL, RECTANGLE_CHANNEL_BASE
 
 # one shared Dask cluster per test process; with `pytest -n 2 --dist loadgroup` one in all
 pytestmark = [pytest.mark.analytic, pytest.mark.xdist_group("sweeps-dask-cluster")]
 
 SPEC = '''model = "section"
-[base.geometry]
-shape = "rectangle"
-width = "50 mm"
-depth = "10 mm"
-[base.flow]
-slope = "25 deg"
-[base.rheology]
+''' + RECTANGLE_CHANNEL_BASE + '''[base.rheology]
 law = "newtonian"
 viscosity = "1 Pa s"
 density = "1000 kg/m^3"

@@ -23,7 +23,7 @@ from camber.models.section import MODEL as CONTRACT
 from camber.section.config import GLASS_BEADS_RHEOLOGY
 from camber.sweeps.registry import SweepModel
 
-__all__ = ["results", "MODEL", "BENCHMARK_SPEC"]
+__all__ = ["results", "MODEL", "BENCHMARK_SPEC", "RECTANGLE_CHANNEL_BASE"]
 
 
 def _scalar(value, units: str, long_name: str) -> tuple:
@@ -52,16 +52,19 @@ def results(run, result) -> xr.Dataset:
 
 MODEL = SweepModel.from_model(CONTRACT, results)
 
-#: The spec of the benchmark: a mu(I) rectangle channel over width and slope (illustrative).
-BENCHMARK_SPEC = '''model = "section"
-description = "benchmark: mu(I) flow in a rectangular channel over width and slope"
-[base.geometry]
+#: The base channel of the example sweeps: a rectangle 50 mm × 10 mm at 25° (its rheology next).
+RECTANGLE_CHANNEL_BASE = '''[base.geometry]
 shape = "rectangle"
 width = "50 mm"
 depth = "10 mm"
 [base.flow]
 slope = "25 deg"
-[base.rheology]
+'''
+
+#: The spec of the benchmark: a mu(I) rectangle channel over width and slope (illustrative).
+BENCHMARK_SPEC = '''model = "section"
+description = "benchmark: mu(I) flow in a rectangular channel over width and slope"
+''' + RECTANGLE_CHANNEL_BASE + '''[base.rheology]
 law = "mu_i"
 ''' + GLASS_BEADS_RHEOLOGY + '''[base.grid]
 nz = 100
