@@ -42,6 +42,7 @@ $(DOCS_STAMP): $(STAMP)
 
 docs: $(DOCS_STAMP)
 	bash docs/install_chromium.sh
+	$(VENV)/bin/camber verify
 	$(VENV)/bin/camber paper --out out --force
 	rm -rf docs/_build/html docs/_build/doctrees
 	$(VENV)/bin/sphinx-build -W --keep-going -q -b html docs docs/_build/html
