@@ -100,7 +100,12 @@ def _entries(expr) -> list[sp.Expr]:
 
 def combine_integrals(expr: sp.Expr) -> sp.Expr:
     """Sum the integrands of terms c·∫ f over the same range (c free of the variable)."""
-    expr = sp.expand(expr)
+    return _grouped_integrals(sp.expand(expr),
+                              lambda integrand: sp.factor_terms(_simplify_zero(integrand)))
+
+
+def _grouped_integrals(expr: sp.Expr, integrand: Callable[[sp.Expr], sp.Expr]) -> sp.Expr:
+    """The terms c·∫ f of a sum over one range as one integral ∫ integrand(Σ c f) (linearity)."""
     groups: dict[tuple, list[sp.Expr]] = {}
     rest = []
     for term in sp.Add.make_args(expr):
@@ -117,12 +122,16 @@ def combine_integrals(expr: sp.Expr) -> sp.Expr:
                 groups.setdefault(integral.limits[0], []).append(coeff * integral.function)
                 continue
         rest.append(term)
-    combined = [sp.Integral(sp.factor_terms(_simplify_zero(sp.Add(*fs))), limits)
+    combined = [sp.Integral(integrand(sp.Add(*fs)), limits)
                 for limits, fs in groups.items()]
     combined = [c for c in combined
                 if c.function != 0 and not (len(c.limits[0]) == 3
                                             and c.limits[0][1] == c.limits[0][2])]
     return sp.Add(*rest, *combined)
+
+
+def _unchanged(expr: sp.Expr) -> sp.Expr:
+    return expr
 
 
 def split_integrals(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
@@ -137,14 +146,21 @@ def _simplify_zero(expr: sp.Expr) -> sp.Expr:
     expr = sp.expand(expr)
     if expr == 0:
         return sp.S.Zero
-    expr = sp.expand(sp.powsimp(sp.powdenest(expr, force=True), force=True))
-    if expr == 0:
-        return sp.S.Zero
+    if _has_powers_to_combine(expr):
+        expr = sp.expand(sp.powsimp(sp.powdenest(expr, force=True), force=True))
+        if expr == 0:
+            return sp.S.Zero
     try:
         expr = sp.cancel(sp.together(expr))
         return expr if expr == 0 else sp.simplify(expr)
     except (NotImplementedError, sp.PolynomialError):
         return expr
+
+
+def _has_powers_to_combine(expr: sp.Expr) -> bool:
+    """True if ``expr`` has a power with a non-integer exponent or an exponential: the cases in
+    which the power rules can make an expanded expression shorter (x^a x^b, (x^a)^b, e^a e^b)."""
+    return expr.has(sp.exp) or any(not power.exp.is_Integer for power in expr.atoms(sp.Pow))
 
 
 def expand_derivatives(expr: sp.Expr) -> sp.Expr:
@@ -219,21 +235,89 @@ def _random_values(symbols, point: int) -> dict:
     return values
 
 
-def _evaluate(expr: sp.Expr, fields: dict, point: int) -> tuple[complex, dict]:
+def _with_fields(expr: sp.Expr, fields: dict) -> sp.Expr:
+    """Put the concrete fields in for the undetermined functions and differentiate.
+
+    A derivative of a field (∂u/∂y at any point) is the derivative of the concrete field, taken
+    where it stands; each pass replaces every such node at once, and a field evaluated at another
+    field (w at y = H(Z)) takes a second pass. Derivatives of compound expressions are left to
+    :func:`expand_derivatives` at the end.
+    """
     e = sp.sympify(expr)
-    for fn, concrete in fields.items():
-        e = e.replace(fn, concrete)
-    e = expand_derivatives(e)
+
+    def is_field(node) -> bool:
+        return isinstance(node, sp.core.function.AppliedUndef) and node.func in fields
+
+    while True:
+        derivatives = {d: sp.diff(fields[d.expr.func](*d.expr.args), *d.variable_count)
+                       for d in e.atoms(sp.Derivative) if is_field(d.expr)}
+        if derivatives:
+            e = e.xreplace(derivatives)
+        applied = {fn: fields[fn.func](*fn.args) for fn in e.atoms(sp.core.function.AppliedUndef)
+                   if is_field(fn)}
+        if not applied:
+            return expand_derivatives(e)
+        e = e.xreplace(applied)
+
+
+def _integrate_polynomials(expr: sp.Expr) -> sp.Expr:
+    """Do exactly (by the antiderivative of a polynomial) every integral whose integrand is a
+    polynomial in its variable, innermost first; other integrals stay for quadrature."""
+
+    def exact(integral: sp.Integral) -> sp.Expr:
+        ((var, lower, upper),) = integral.limits
+        antiderivative = sp.Poly(integral.function, var).integrate().as_expr()
+        return antiderivative.subs(var, upper) - antiderivative.subs(var, lower)
+
+    return expr.replace(
+        lambda e: (isinstance(e, sp.Integral) and len(e.limits) == 1 and len(e.limits[0]) == 3
+                   and not e.function.has(sp.Integral)
+                   and e.function.is_polynomial(e.limits[0][0])),
+        exact)
+
+
+def _integral_terms(expr: sp.Expr) -> list[sp.Expr]:
+    """The terms of ``expr`` as a sum, products distributed over sums that hold an integral."""
+    if expr.is_Add:
+        return [term for arg in expr.args for term in _integral_terms(arg)]
+    if expr.is_Mul:
+        for k, factor in enumerate(expr.args):
+            if factor.is_Add and factor.has(sp.Integral):
+                rest = sp.Mul(*expr.args[:k], *expr.args[k + 1:])
+                return [term for arg in factor.args for term in _integral_terms(rest * arg)]
+    return [expr]
+
+
+def _evaluate(expr: sp.Expr, fields: dict, point: int) -> tuple[complex, dict]:
+    """The value of ``expr`` with the concrete ``fields`` at random point number ``point``.
+
+    Exact where possible: rational values and fields, integrals of polynomials by their
+    antiderivative, then 30 significant digits; the other integrals by mpmath quadrature at 20
+    digits, one per range (the integrands over a range summed first).
+    """
+    e = sp.sympify(expr)
+    if e.has(sp.Integral):
+        e = _grouped_integrals(sp.Add(*_integral_terms(e)), _unchanged)
+    e = _integrate_polynomials(_with_fields(e, fields))
     symbols = sorted(e.free_symbols, key=str)
     values = _random_values(symbols, point)
-    if not e.has(sp.Integral):  # exact rational arithmetic, then 30 digits
-        return complex(sp.N(e.xreplace(values), _DIGITS)), values
-    bound = [b for b in e.atoms(sp.Symbol) if not b.name.isidentifier()]
-    e = e.xreplace({b: sp.Symbol(f"_bound_{i}", real=True) for i, b in enumerate(bound)})
-    function = sp.lambdify(symbols, e, modules="mpmath")
+    e = e.xreplace(values)
+    if any(i.function.has(sp.Integral) for i in e.atoms(sp.Integral)):
+        raise NotImplementedError("numeric verdict for nested integrals of non-polynomials")
     with mpmath.workdps(_DIGITS_QUADRATURE):
-        arguments = [mpmath.mpf(values[x].p) / values[x].q for x in symbols]
-        return complex(function(*arguments)), values
+        quadratures = {i: sp.Float(_quadrature(i), _DIGITS_QUADRATURE)
+                       for i in e.atoms(sp.Integral)}
+    return complex(sp.N(e.xreplace(quadratures), _DIGITS)), values
+
+
+def _quadrature(integral: sp.Integral) -> mpmath.mpf:
+    """An integral of one variable with numeric limits by mpmath quadrature."""
+    ((var, lower, upper),) = integral.limits
+    if lower == upper:
+        return mpmath.mpf(0)
+    dummy = sp.Dummy("t")
+    function = sp.lambdify(dummy, integral.function.xreplace({var: dummy}), modules="mpmath")
+    return mpmath.quad(function, [sp.N(lower, _DIGITS_QUADRATURE), sp.N(upper, _DIGITS_QUADRATURE)])
 
 
 def _numeric_residual(derived, printed_expr, rng: np.random.Generator) -> float:

@@ -117,8 +117,13 @@ def profile_mu_w() -> sp.Expr:
 
 
 def net_cross_flow(mu_w_of_s: sp.Expr) -> sp.Expr:
-    """μ ∫₀^H w dy = H ∫₀¹ μ w ds (dy = −H ds, y: 0 → H is s: 1 → 0) (paper Eq. 17)."""
-    return H_s * sp.integrate(sp.expand(mu_w_of_s), (s, 0, 1))
+    """μ ∫₀^H w dy = H ∫₀¹ μ w ds (dy = −H ds, y: 0 → H is s: 1 → 0) (paper Eq. 17).
+
+    The integral is done term by term of the expanded integrand (linearity; SymPy is much
+    faster on the single terms than on the sum).
+    """
+    terms = sp.Add.make_args(sp.expand(mu_w_of_s))
+    return H_s * sp.Add(*(sp.integrate(term, (s, 0, 1)) for term in terms))
 
 
 @cache
@@ -164,8 +169,14 @@ def profile_net_cross_flow() -> sp.Expr:
 
 
 def height_exponent_from_constraint(net: sp.Expr) -> sp.Expr:
-    """Solve net = 0 (linear in H_z) and return λ = (H_z/H)/(U_z/U) (paper Eq. 20)."""
-    (h_z,) = sp.solve(sp.Eq(net, 0), H_z)
+    """Solve net = 0 (linear in H_z) and return λ = (H_z/H)/(U_z/U) (paper Eq. 20).
+
+    net = a H_z + b with a, b free of H_z (checked: ∂²net/∂H_z² = 0), so H_z = −b/a.
+    """
+    net = sp.expand(net)
+    if sp.diff(net, H_z, 2) != 0:
+        raise ValueError(f"net cross-flow is not linear in H_z: {net}")
+    h_z = -net.subs(H_z, 0) / sp.diff(net, H_z)
     return sp.factor(sp.cancel(h_z * U_s / (H_s * U_z)))
 
 

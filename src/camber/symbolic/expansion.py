@@ -73,7 +73,11 @@ def truncate_polynomial(expr: sp.Expr, order: int = ORDER) -> sp.Expr:
 
 
 def truncate(expr, order: int = ORDER):
-    """Taylor polynomial in ε up to ε^order of a scalar or matrix expression (in jets)."""
+    """Taylor polynomial in ε up to ε^order of a scalar or matrix expression (in jets).
+
+    Each Taylor coefficient is brought to one fraction (``cancel``) and expanded: the
+    coefficients here are rational in the jets, where that is a canonical form.
+    """
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(lambda e: truncate(e, order))
     expr = sp.expand(sp.sympify(expr))
@@ -81,7 +85,7 @@ def truncate(expr, order: int = ORDER):
         return truncate_polynomial(expr, order)
     terms, derivative = [], expr
     for k in range(order + 1):  # Taylor coefficients d^k/dε^k at ε = 0, over k!
-        terms.append(sp.expand(sp.simplify(derivative.subs(eps, 0))) * eps**k / sp.factorial(k))
+        terms.append(sp.expand(sp.cancel(derivative.subs(eps, 0))) * eps**k / sp.factorial(k))
         derivative = sp.diff(derivative, eps)
     return sp.expand(sp.Add(*terms))
 
