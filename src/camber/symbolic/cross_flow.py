@@ -119,11 +119,15 @@ def profile_mu_w() -> sp.Expr:
 def net_cross_flow(mu_w_of_s: sp.Expr) -> sp.Expr:
     """μ ∫₀^H w dy = H ∫₀¹ μ w ds (dy = −H ds, y: 0 → H is s: 1 → 0) (paper Eq. 17).
 
-    The integral is done term by term of the expanded integrand (linearity; SymPy is much
-    faster on the single terms than on the sum).
+    By linearity: the expanded integrand is Σ c_i g_i(s) with c_i free of s, and each distinct
+    g_i is integrated once (SymPy is much faster on these than on the sum).
     """
-    terms = sp.Add.make_args(sp.expand(mu_w_of_s))
-    return H_s * sp.Add(*(sp.integrate(term, (s, 0, 1)) for term in terms))
+    parts: dict[sp.Expr, list[sp.Expr]] = {}
+    for term in sp.Add.make_args(sp.expand(mu_w_of_s)):
+        coefficient, part = term.as_independent(s, as_Add=False)
+        parts.setdefault(part, []).append(coefficient)
+    return H_s * sp.Add(*(sp.Add(*coefficients) * sp.integrate(part, (s, 0, 1))
+                          for part, coefficients in parts.items()))
 
 
 @cache

@@ -31,6 +31,7 @@ __all__ = [
     "convected_derivative",
     "truncate",
     "truncate_polynomial",
+    "taylor_coefficients",
     "kinematics",
     "stress_over_pressure",
 ]
@@ -75,19 +76,59 @@ def truncate_polynomial(expr: sp.Expr, order: int = ORDER) -> sp.Expr:
 def truncate(expr, order: int = ORDER):
     """Taylor polynomial in ε up to ε^order of a scalar or matrix expression (in jets).
 
-    Each Taylor coefficient is brought to one fraction (``cancel``) and expanded: the
-    coefficients here are rational in the jets, where that is a canonical form.
+    An expression polynomial in ε is cut; otherwise the Taylor coefficients are formed by
+    power-series arithmetic on the expression tree (:func:`taylor_coefficients`), each brought
+    to one fraction (``cancel``) and expanded: the coefficients here are rational in the jets,
+    where that is a canonical form.
     """
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(lambda e: truncate(e, order))
     expr = sp.expand(sp.sympify(expr))
     if expr.is_polynomial(eps):
         return truncate_polynomial(expr, order)
-    terms, derivative = [], expr
-    for k in range(order + 1):  # Taylor coefficients d^k/dε^k at ε = 0, over k!
-        terms.append(sp.expand(sp.cancel(derivative.subs(eps, 0))) * eps**k / sp.factorial(k))
+    return sp.expand(sp.Add(*(sp.expand(sp.cancel(c)) * eps**k
+                              for k, c in enumerate(taylor_coefficients(expr, order)))))
+
+
+def taylor_coefficients(expr: sp.Expr, order: int = ORDER) -> list[sp.Expr]:
+    """[c₀, …, c_order] with expr = Σ c_k ε^k + O(ε^{order+1}), by power-series arithmetic.
+
+    Sums add, products convolve, a power b^r of a series b = b₀(1 + x) (b₀ ≠ 0, x = O(ε)) is
+    b₀^r Σ_j binom(r, j) x^j; any other ε-dependence is expanded by Taylor's formula,
+    c_k = (d^k/dε^k expr)|_{ε=0} / k!.
+    """
+    zero = [sp.S.Zero] * (order + 1)
+    if not expr.has(eps):
+        return [expr] + zero[1:]
+    if expr == eps:
+        return [sp.S.Zero, sp.S.One] + zero[2:] if order >= 1 else zero
+    if expr.is_Add:
+        parts = [taylor_coefficients(a, order) for a in expr.args]
+        return [sp.Add(*(c[k] for c in parts)) for k in range(order + 1)]
+    if expr.is_Mul:
+        result = [sp.S.One] + zero[1:]
+        for factor in expr.args:
+            result = _series_product(result, taylor_coefficients(factor, order), order)
+        return result
+    if expr.is_Pow and not expr.exp.has(eps):
+        base = taylor_coefficients(expr.base, order)
+        if base[0] != 0:
+            x = [sp.S.Zero] + [b / base[0] for b in base[1:]]
+            power, result = [sp.S.One] + zero[1:], zero[:]
+            for j in range(order + 1):  # x^j = O(ε^j)
+                coefficient = sp.binomial(expr.exp, j)
+                result = [r + coefficient * q for r, q in zip(result, power, strict=True)]
+                power = _series_product(power, x, order)
+            return [base[0] ** expr.exp * r for r in result]
+    coefficients, derivative = [], expr
+    for k in range(order + 1):
+        coefficients.append(derivative.subs(eps, 0) / sp.factorial(k))
         derivative = sp.diff(derivative, eps)
-    return sp.expand(sp.Add(*terms))
+    return coefficients
+
+
+def _series_product(a: list, b: list, order: int) -> list:
+    return [sp.Add(*(a[i] * b[k - i] for i in range(k + 1))) for k in range(order + 1)]
 
 
 @cache
