@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from camber.symbolic.paper_equations import PAPER
+from camber.citation import PAPER
 from camber.symbolic.verification import Check
 
 __all__ = ["latex_document", "tex_text"]

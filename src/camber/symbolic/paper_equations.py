@@ -22,6 +22,7 @@ from functools import cache
 
 import sympy as sp
 
+from camber.citation import PAPER
 from camber.symbolic.symbols import (
     F0,
     JETS,
@@ -46,9 +47,6 @@ from camber.symbolic.symbols import (
 
 __all__ = ["PrintedEquation", "printed_equations", "printed", "PAPER", "y_prime"]
 
-#: The paper, as cited in the LaTeX document of ``camber verify --latex``.
-PAPER = ("J. N. McElwaine, D. Takagi & H. E. Huppert (2012), Surface curvature of steady "
-         "granular flows, Granular Matter 14, 229–234, doi:10.1007/s10035-012-0339-y")
 y_prime = sp.Symbol("y'", real=True)
 
 

@@ -38,6 +38,7 @@ import numpy as np
 from scipy import integrate, optimize
 
 from camber import __version__
+from camber.citation import PAPER  # noqa: F401  (the citation, also importable from here)
 from camber.errors import InputError
 from camber.rheology.coefficients import check_second_normal_stress_difference
 from camber.symbolic import lambdified
@@ -48,10 +49,6 @@ from camber.thin_layer.profiles import ProfileShape, as_profile
 from camber.thin_layer.surface_height import surface_height
 
 __all__ = ["Grid", "SecondaryFlow", "SecondaryFlowResult", "integral_to_bed", "centre_of_flow"]
-
-PAPER = ("J. N. McElwaine, D. Takagi & H. E. Huppert, Surface curvature of steady granular "
-         "flows, Granular Matter 14 (2012), doi:10.1007/s10035-012-0339-y")
-
 
 @dataclass(frozen=True)
 class Grid:
