@@ -253,10 +253,11 @@ def surface_slope_from_moments() -> sp.Expr:
 def flat_bed_height_exponent() -> sp.Expr:
     """λ = (H_z/H)/(U_z/U) from the curved-bed constraint with B = 0 (S = H) and a fixed shape
     (M1_z = 0), in terms of m = M1/F0: must equal cross_flow.profile_height_exponent()."""
+    from camber.symbolic.cross_flow import height_exponent_from_constraint
     from camber.symbolic.symbols import m
 
-    (h_z,) = sp.solve(sp.Eq(surface_slope_from_moments().subs(M1_z, 0), H_z), H_z)
-    exponent = sp.cancel(h_z * U_s / (H_s * U_z))
+    # S_Z = H_z (S = H) is the constraint H_z − S_Z(H_z, U_z) = 0, linear in H_z
+    exponent = height_exponent_from_constraint(surface_slope_from_moments().subs(M1_z, 0) - H_z)
     return sp.factor(sp.cancel(exponent.subs(M1, m * F0)))
 
 
