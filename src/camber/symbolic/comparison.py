@@ -316,7 +316,8 @@ def _quadrature(integral: sp.Integral) -> mpmath.mpf:
     if lower == upper:
         return mpmath.mpf(0)
     dummy = sp.Dummy("t")
-    function = sp.lambdify(dummy, integral.function.xreplace({var: dummy}), modules="mpmath")
+    integrand = sp.N(integral.function.xreplace({var: dummy}), _DIGITS)  # numbers folded
+    function = sp.lambdify(dummy, integrand, modules="mpmath")
     return mpmath.quad(function, [sp.N(lower, _DIGITS_QUADRATURE), sp.N(upper, _DIGITS_QUADRATURE)])
 
 
