@@ -165,6 +165,8 @@ def _has_powers_to_combine(expr: sp.Expr) -> bool:
 
 def expand_derivatives(expr: sp.Expr) -> sp.Expr:
     """Evaluate Derivative and Subs nodes (Leibniz's rule for integrals), doing no integral."""
+    if not expr.has(sp.Derivative, sp.Subs):
+        return expr
     expr = expr.replace(lambda e: isinstance(e, sp.Derivative),
                         lambda e: sp.diff(e.expr, *e.variable_count))
     return expr.replace(lambda e: isinstance(e, sp.Subs), lambda e: e.doit(deep=False))
@@ -419,16 +421,22 @@ def _latex(expr) -> str:
 
 
 def _tidy(expr):
-    """A readable form for display: plain terms factored, integrals over one range combined."""
+    """A readable form for display: plain terms factored, integrals over one range combined
+    (their integrands differentiated out and brought to one fraction)."""
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(_tidy)
     expr = sp.sympify(expr)
     try:
-        plain, integrals = split_integrals(combine_integrals(expr) if expr.has(sp.Integral)
-                                            else sp.expand(expr))
+        plain, integrals = split_integrals(
+            _grouped_integrals(sp.expand(expr), _display_integrand) if expr.has(sp.Integral)
+            else sp.expand(expr))
         return sp.factor_terms(sp.factor(sp.together(plain))) + integrals
     except (NotImplementedError, sp.PolynomialError):
         return expr
+
+
+def _display_integrand(integrand: sp.Expr) -> sp.Expr:
+    return sp.factor_terms(sp.cancel(sp.together(sp.expand(expand_derivatives(integrand)))))
 
 
 def _display(expr):

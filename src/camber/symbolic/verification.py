@@ -154,6 +154,7 @@ def _incompressible_jets():
     return {to_jets(k): to_jets(val) for k, val in mo.incompressibility().items()}
 
 
+@cache
 def _mu_w_derived():
     """μ w from the derived Eq. 14 (with C = 0) integrated from the bed (Eq. 15)."""
     eq14 = mo.cross_shear_from_eq13(printed("13", "y-integral of Eq. 12 × (1 − N2)/g_y (= 0)")
