@@ -9,8 +9,10 @@ verdicts:
 * symbolic — the difference (ε-truncated where the paper works to O(ε²)) is simplified, with
   integrals over the same range combined, and tested for being identically zero;
 * numeric — the difference is evaluated at three random points, with random smooth fields for
-  u, v, w, p, H, U, C, f (u_y > 0, 0 < y < H), at 30 significant digits (20 for integrals,
-  done by mpmath quadrature), and is zero if its size is below 1e-12 of the size of the two sides.
+  u, v, w, p, H, U, C, f (u_y > 0, 0 < y < H), and is zero if its size is below 1e-12 of the
+  size of the two sides. Values and fields are rational, so the evaluation is exact up to a
+  final 30 significant digits, integrals of polynomial integrands included (done by their
+  antiderivative); the other integrals by mpmath quadrature at 20 digits, one per range.
 
 The status is ``"match"`` when both say zero, ``"differs"`` when both say non-zero, and
 ``"error"`` when they disagree or a step raises. Each row also states the status *expected* from
