@@ -322,7 +322,7 @@ def check_specs() -> list[CheckSpec]:
 
 
 def run_checks(progress: Callable[[Check], None] | None = None) -> list[Check]:
-    """Run every row of the table (~25 s of CPU); ``progress`` is called after each row."""
+    """Run every row of the table (~20 s of CPU); ``progress`` is called after each row."""
     rows = []
     for spec in check_specs():
         row = run_check(spec)
