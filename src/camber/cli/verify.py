@@ -63,13 +63,18 @@ def verify(
 
     console = Console()
     start = time.perf_counter()
+    # Redrawn after each row, with no refresh thread: a single-threaded process may run half of
+    # the table in a forked child (camber.symbolic.verification.run_checks).
     with Progress(TextColumn("[bold]verify"), BarColumn(), MofNCompleteColumn(),
                   TextColumn("{task.description}"), TimeElapsedColumn(),
-                  console=Console(stderr=True), transient=True) as progress:
+                  console=Console(stderr=True), transient=True,
+                  auto_refresh=False) as progress:
         task = progress.add_task("", total=len(check_specs()))
+        progress.refresh()
 
         def advance(row) -> None:
             progress.update(task, advance=1, description=f"Eq. {row.equation} {row.status}")
+            progress.refresh()
 
         rows, hit = cached_checks(use_cache=not no_cache, progress=advance)
     seconds = time.perf_counter() - start

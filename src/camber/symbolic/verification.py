@@ -11,6 +11,10 @@ itself is :mod:`camber.symbolic.comparison`.
 
 from __future__ import annotations
 
+import multiprocessing
+import os
+import queue
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
@@ -321,12 +325,88 @@ def check_specs() -> list[CheckSpec]:
     return [record.spec() for record in CHECKS]
 
 
-def run_checks(progress: Callable[[Check], None] | None = None) -> list[Check]:
-    """Run every row of the table (~20 s of CPU); ``progress`` is called after each row."""
-    rows = []
-    for spec in check_specs():
-        row = run_check(spec)
-        rows.append(row)
+def run_checks(progress: Callable[[Check], None] | None = None,
+               parallel: bool | None = None) -> list[Check]:
+    """Run every row of the table (~19 s of CPU); ``progress`` is called after each row.
+
+    The rows are independent. With ``parallel`` (default: when this process may fork safely, i.e.
+    it has one thread and is not itself a daemonic child, and 2 CPUs are available), the rows
+    from Eq. 14
+    on, which use no ε-expansion, run in a forked child while this process runs the rows before
+    them, so that each shared derivation is done in one process; the rows come back in the
+    table's order, equal to a serial run's. Rows the child did not deliver (it died) are run
+    here.
+    """
+    specs = check_specs()
+    split = _parallel_split(specs) if (parallel is None and _may_fork()) or parallel else None
+    if split is None:
+        return [_run_one(spec, progress) for spec in specs]
+    ctx = multiprocessing.get_context("fork")
+    results = ctx.Queue()
+    child = ctx.Process(target=_run_block, args=(specs, split, len(specs), results),
+                        daemon=True)
+    child.start()
+    rows: dict[int, Check] = {}
+    try:
+        for index in range(split):
+            rows[index] = _run_one(specs[index], progress)
+            _collect(results, rows, progress, block=False)
+        while len(rows) < len(specs) and (child.is_alive() or not results.empty()):
+            _collect(results, rows, progress, block=True)
+    finally:
+        child.join(1)
+        if child.is_alive():
+            child.terminate()
+            child.join(5)
+    for index in range(len(specs)):
+        if index not in rows:
+            rows[index] = _run_one(specs[index], progress)
+    return [rows[index] for index in range(len(specs))]
+
+
+_PARALLEL_MIN_ROWS = 8  # below this a child process costs more than it saves
+
+
+def _may_fork() -> bool:
+    try:
+        cpus = len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        return False
+    return (cpus >= 2 and threading.active_count() == 1
+            and not multiprocessing.current_process().daemon)
+
+
+def _parallel_split(specs: list[CheckSpec]) -> int | None:
+    """Index of the first row from Eq. 14 on (None: no split)."""
+    if len(specs) < _PARALLEL_MIN_ROWS:
+        return None
+    for index, spec in enumerate(specs):
+        if spec.entry.equation == "14":
+            return index if 0 < index < len(specs) else None
+    return None
+
+
+def _run_one(spec: CheckSpec, progress: Callable[[Check], None] | None) -> Check:
+    row = run_check(spec)
+    if progress is not None:
+        progress(row)
+    return row
+
+
+def _run_block(specs: list[CheckSpec], start: int, stop: int, results) -> None:
+    """In the child: run rows ``start`` to ``stop`` and send each as (index, row)."""
+    for index in range(start, stop):
+        results.put((index, run_check(specs[index])))
+
+
+def _collect(results, rows: dict[int, Check], progress, block: bool) -> None:
+    """Move the rows the child has sent into ``rows`` (waiting up to 1 s for one if ``block``)."""
+    while True:
+        try:
+            index, row = results.get(block=block, timeout=1.0 if block else None)
+        except queue.Empty:
+            return
+        rows[index] = row
         if progress is not None:
             progress(row)
-    return rows
+        block = False
