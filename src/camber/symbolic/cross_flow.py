@@ -117,8 +117,17 @@ def profile_mu_w() -> sp.Expr:
 
 
 def net_cross_flow(mu_w_of_s: sp.Expr) -> sp.Expr:
-    """μ ∫₀^H w dy = H ∫₀¹ μ w ds (dy = −H ds, y: 0 → H is s: 1 → 0) (paper Eq. 17)."""
-    return H_s * sp.integrate(sp.expand(mu_w_of_s), (s, 0, 1))
+    """μ ∫₀^H w dy = H ∫₀¹ μ w ds (dy = −H ds, y: 0 → H is s: 1 → 0) (paper Eq. 17).
+
+    By linearity: the expanded integrand is Σ c_i g_i(s) with c_i free of s, and each distinct
+    g_i is integrated once (SymPy is much faster on these than on the sum).
+    """
+    parts: dict[sp.Expr, list[sp.Expr]] = {}
+    for term in sp.Add.make_args(sp.expand(mu_w_of_s)):
+        coefficient, part = term.as_independent(s, as_Add=False)
+        parts.setdefault(part, []).append(coefficient)
+    return H_s * sp.Add(*(sp.Add(*coefficients) * sp.integrate(part, (s, 0, 1))
+                          for part, coefficients in parts.items()))
 
 
 @cache
@@ -164,8 +173,14 @@ def profile_net_cross_flow() -> sp.Expr:
 
 
 def height_exponent_from_constraint(net: sp.Expr) -> sp.Expr:
-    """Solve net = 0 (linear in H_z) and return λ = (H_z/H)/(U_z/U) (paper Eq. 20)."""
-    (h_z,) = sp.solve(sp.Eq(net, 0), H_z)
+    """Solve net = 0 (linear in H_z) and return λ = (H_z/H)/(U_z/U) (paper Eq. 20).
+
+    net = a H_z + b with a, b free of H_z (checked: ∂²net/∂H_z² = 0), so H_z = −b/a.
+    """
+    net = sp.expand(net)
+    if sp.diff(net, H_z, 2) != 0:
+        raise ValueError(f"net cross-flow is not linear in H_z: {net}")
+    h_z = -net.subs(H_z, 0) / sp.diff(net, H_z)
     return sp.factor(sp.cancel(h_z * U_s / (H_s * U_z)))
 
 
