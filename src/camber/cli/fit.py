@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Annotated
 
 import typer
 from rich.console import Console
@@ -129,6 +130,16 @@ def fit_table(title: str, rows) -> Table:
     return table
 
 
+# the options of the profile fit that `camber paper` shares
+BootstrapOption = Annotated[int, typer.Option("--bootstrap",
+                                              help="Bootstrap replicates over runs.")]
+BootstrapSeedOption = Annotated[int, typer.Option("--seed", help="Seed of the bootstrap.")]
+SigmaHOption = Annotated[str | None, typer.Option("--sigma-h", help="Override sigma_H, e.g. "
+                                                  "'0.1 mm'.")]
+SigmaUOption = Annotated[str | None, typer.Option("--sigma-u", help="Override sigma_U, e.g. "
+                                                  "'0.3 mm/s'.")]
+
+
 def fit(
     data: Path = typer.Argument(..., help="Profile data file (CSV or NetCDF); see above."),  # noqa: B008, E501
     model: str = typer.Option("power", "--model", help="power (Eq. 21) or offset (Eq. 23)."),
@@ -143,10 +154,10 @@ def fit(
     no_mask: bool = typer.Option(False, "--no-mask", help="Put the fit of all points first "
                                  "(the masked fit is then 'other' in fit.json)."),
     out: Path = typer.Option(Path("fit-out"), "--out", help="Output directory."),  # noqa: B008
-    bootstrap: int = typer.Option(200, "--bootstrap", help="Bootstrap replicates over runs."),
-    seed: int = typer.Option(20120101, "--seed", help="Seed of the bootstrap."),
-    sigma_h: str = typer.Option(None, "--sigma-h", help="Override sigma_H, e.g. '0.1 mm'."),
-    sigma_u: str = typer.Option(None, "--sigma-u", help="Override sigma_U, e.g. '0.3 mm/s'."),
+    bootstrap: BootstrapOption = 200,
+    seed: BootstrapSeedOption = 20120101,
+    sigma_h: SigmaHOption = None,
+    sigma_u: SigmaUOption = None,
     n2_range: str = typer.Option("-0.2,0", "--n2-range", help="N2 range for the predicted "
                                  "lambda table, 'lo,hi'."),
     force: bool = typer.Option(False, "--force", help="Overwrite existing outputs."),

@@ -10,6 +10,7 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
+from camber.cli.fit import BootstrapOption, BootstrapSeedOption, SigmaHOption, SigmaUOption
 from camber.errors import InputError
 
 #: the files of a run besides the figures (camber.report.html.FIGURE_CAPTIONS)
@@ -24,10 +25,10 @@ def paper(
                                 "(Eq. 18) for lambda and N2."),
     mask_threshold: float = typer.Option(None, "--mask-threshold", help="Validity threshold "
                                          "of H |U_z| / U (default 0.3)."),
-    bootstrap: int = typer.Option(200, "--bootstrap", help="Bootstrap replicates over runs."),
-    seed: int = typer.Option(20120101, "--seed", help="Seed of the bootstrap."),
-    sigma_h: str = typer.Option(None, "--sigma-h", help="Override sigma_H, e.g. '0.1 mm'."),
-    sigma_u: str = typer.Option(None, "--sigma-u", help="Override sigma_U, e.g. '0.3 mm/s'."),
+    bootstrap: BootstrapOption = 200,
+    seed: BootstrapSeedOption = 20120101,
+    sigma_h: SigmaHOption = None,
+    sigma_u: SigmaUOption = None,
     verify_timeout: float = typer.Option(50.0, "--verify-timeout", help="Wall-clock budget (s) "
                                          "of the symbolic verification, run in parallel; 0 "
                                          "skips it. A cached table (see 'camber verify "
