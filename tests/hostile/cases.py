@@ -484,8 +484,31 @@ sweep_edit("section-law-unknown", 'law = "newtonian"', 'law = "bingham"',
            "base.rheology.law", base=SS)
 sweep_edit("channel-material-unknown", "nodes = 40", 'nodes = 40\nmaterial = "unobtainium"',
            "unobtainium", base=I.SWEEP_CHANNEL_TOML)
-sweep_edit("channel-flux-negative", '"75 g/s"', '"-75 g/s"', "base.mass_flux",
+sweep_edit("channel-flux-negative", '"75 g/s"', '"-75 g/s"', "base.mass_flux (",
            base=I.SWEEP_CHANNEL_TOML)
+sweep_edit("channel-flux-negative-as-written", '"75 g/s"', '"-75 g/s"', "got '-75 g/s'",
+           base=I.SWEEP_CHANNEL_TOML)
+# a swept value outside what the model can use refuses the whole spec (not a failed case)
+sweep_edit("swept-n2-above-one", "n2 = [-0.1, -0.05]", "n2 = [-0.1, -0.05, 0.2, 1.5]",
+           "sweep.n2[3] (")
+sweep_edit("swept-n2-above-one-value", "n2 = [-0.1, -0.05]", "n2 = [-0.1, 1.5]",
+           "got 1.5; allowed: N2 < 1")
+sweep_edit("swept-n2-range-above-one", "n2 = [-0.1, -0.05]",
+           "n2 = {from = -0.5, to = 2.5, steps = 4}", "sweep.n2[2] (")
+sweep_edit("swept-n2-names-the-spec", "n2 = [-0.1, -0.05]", "n2 = [-0.1, 1.5]", "spec.toml; case")
+sweep("zip-n2-above-one", I.SWEEP_TOML.replace("n2 = [-0.1, -0.05]", "alpha = [1.0, 2.0]")
+      .replace("[base]", "[base]\nn2 = -0.1") + "[zip.run]\nn2 = [-0.1, 1.5]\n"
+      'centreline_height = ["6 mm", "8 mm"]\n', "zip.run.n2[1] (")
+sweep_edit("channel-swept-n2-positive", "n2 = [-0.1, 0.0]", "n2 = [-0.1, 0.0, 0.5]",
+           "sweep.n2[2] (", base=I.SWEEP_CHANNEL_TOML)
+sweep_edit("channel-swept-flux-negative", "n2 = [-0.1, 0.0]",
+           'mass_flux = ["75 g/s", "-75 g/s"]', "sweep.mass_flux[1] (",
+           base=I.SWEEP_CHANNEL_TOML.replace('mass_flux = "75 g/s"\n', ""))
+sweep_edit("channel-swept-material-unknown", "n2 = [-0.1, 0.0]",
+           'material = ["glass-beads", "unobtainium"]', "sweep.material[1]",
+           base=I.SWEEP_CHANNEL_TOML)
+sweep("dem-shear-swept-inertial-number", 'model = "dem-shear"\n[sweep]\n'
+      "inertial_number = [0.1, 3.0]\n", "sweep.inertial_number[1] (")
 sweep_edit("channel-n2-positive", "nodes = 40", "nodes = 40\nn2 = 0.5", "base.n2",
            base=I.SWEEP_CHANNEL_TOML.replace("n2 = [-0.1, 0.0]", "lateral_factor = [1.0, 0.5]"))
 sweep("workers-zero", message="--workers", extra=["--workers", "0"])
@@ -539,6 +562,22 @@ case("verify/unknown-option", ["verify", "--colour", "red"], "--colour")
 # ================================================================================ camber itself
 case("camber/unknown-command", ["frobnicate"], "frobnicate")
 case("camber/missing-argument", ["sweep"], "spec")
+# an option the parser cannot convert: the option, the value as typed, what is allowed
+for command, option, value, allowed in [
+        ("channel", "--n2", "minus", "a number"), ("channel", "--nodes", "4.5", "an integer"),
+        ("channel", "--lateral-factor", "", "a number"), ("channel", "--margins", "sideways",
+                                                          "one of 'auto'"),
+        ("sweep", "--workers", "two", "an integer"), ("fit", "--bootstrap", "many",
+                                                      "an integer"),
+        ("paper", "--verify-timeout", "soon", "a number"),
+        ("dem", "--seed", "x", "an integer"), ("dem", "--strain", "long", "a number"),
+        ("dem", "--particles", "1e3", "an integer")]:
+    argv = {"channel": ["channel", *CHANNEL, "--out", COUT],
+            "sweep": ["sweep", SP, "--out", SW], "fit": ["fit", D, "--out", FOUT],
+            "paper": ["paper", "--out", POUT],
+            "dem": ["dem", "shear", "--inertial-number", "0.1", "--out", "{d}/s.nc"]}[command]
+    case(f"{command}/{option[2:]}-not-converted", [*argv, option, value],
+         f"{option}: got {value!r}; allowed: {allowed}")
 case("camber/bad-integer-option", ["predict", "{d}/v.csv", "--n2", "-0.1", "--slope", "32deg",
                                    "--out", "{d}/p.nc", "--n-s", "many"], "--n-s",
      {"v.csv": I.VELOCITY_CSV})

@@ -71,6 +71,23 @@ def _is_parser_error(exc: Exception) -> bool:
         hasattr(exc, "exit_code")
 
 
+def _parser_error_line(exc: Exception) -> str:
+    """The one line of a parser error. A value the parser could not convert (typer converts
+    options with pydantic) is said as camber says bad input: the option, the value as typed
+    and what is allowed (``--n2: got 'x'; allowed: a number``), not pydantic's words."""
+    param = getattr(exc, "param", None)
+    cause = exc.__cause__
+    errors = getattr(cause, "errors", None)
+    if param is not None and callable(errors) and type(cause).__name__ == "ValidationError":
+        from camber.models.contract import allowed_text
+
+        first = cause.errors()[0]
+        opts = [o for o in getattr(param, "opts", ()) if o.startswith("--")]
+        name = opts[0] if opts else str(getattr(param, "human_readable_name", param.name))
+        return str(InputError(name, first.get("input"), allowed_text(first)))
+    return " ".join(exc.format_message().split())
+
+
 def _click_exception():
     try:
         import click
@@ -98,7 +115,7 @@ def main(argv: list[str] | None = None) -> int:
         return int(exc.code or 0)
     except Exception as exc:  # the command-line parser's own errors carry their exit code
         if _is_parser_error(exc):  # a usage error: one line, as for InputError
-            print(f"camber: error: {' '.join(exc.format_message().split())}", file=sys.stderr)
+            print(f"camber: error: {_parser_error_line(exc)}", file=sys.stderr)
             return int(exc.exit_code)
         if isinstance(exc, typer.Abort):
             print("camber: aborted", file=sys.stderr)

@@ -141,7 +141,13 @@ def shear(
     base = "\n".join(f"{k} = {json.dumps(v)}" for k, v in sorted(table.items()))
     text = (f'model = "dem-shear"\ndescription = "camber dem shear"\n[base]\n{base}\n'
             f"[sweep]\ninertial_number = {json.dumps(values)}\n")
-    loaded = parse_spec(text, where=str(spec) if spec else "options")
+    try:
+        loaded = parse_spec(text, where=str(spec) if spec else "options")
+    except InputError as exc:  # named as the user wrote it: the option, or the spec's key
+        key = exc.field.removeprefix("base.").split("[")[0].removeprefix("sweep.")
+        if key == "inertial_number" or given.get(key) is not None:
+            raise InputError("--" + key.replace("_", "-"), exc.value, exc.allowed) from None
+        raise InputError(key, exc.value, exc.allowed, str(spec) if spec else None) from None
     load_lammps()  # a clear error (exit 2) before any work if LAMMPS cannot load
     console = Console(stderr=True, soft_wrap=True, highlight=False)
     work = out.with_name(out.name + ".sweep")

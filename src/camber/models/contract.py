@@ -27,7 +27,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 
 from camber.errors import InputError
 
-__all__ = ["Inputs", "Solution", "Model", "input_error"]
+__all__ = ["Inputs", "Solution", "Model", "input_error", "allowed_text"]
 
 
 class Inputs(BaseModel):
@@ -44,6 +44,40 @@ class Solution(Protocol):
         ...
 
 
+#: what a pydantic error type allows, in camber's words (the "allowed" of an InputError)
+_ALLOWED = {
+    "float_parsing": "a number", "float_type": "a number", "int_parsing": "an integer",
+    "int_type": "an integer", "int_from_float": "an integer (no fractional part)",
+    "finite_number": "a finite number", "bool_parsing": "true or false",
+    "bool_type": "true or false", "string_type": "a string (in quotes)",
+    "list_type": "a list", "dict_type": "a table", "model_type": "a table",
+    "greater_than": "> {gt}", "greater_than_equal": ">= {ge}", "less_than": "< {lt}",
+    "less_than_equal": "<= {le}", "literal_error": "one of {expected}",
+    "enum": "one of {expected}",
+}
+
+
+def allowed_text(error: Mapping[str, Any]) -> str:
+    """What one pydantic error (an item of ``ValidationError.errors()``) allows, in camber's
+    words: ``"a number"``, ``"> 0"``, ``"one of 'a' or 'b'"``; a validator's own message as it
+    is.
+
+    Examples
+    --------
+    >>> allowed_text({"type": "float_parsing", "msg": "Input should be a valid number"})
+    'a number'
+    >>> allowed_text({"type": "greater_than", "ctx": {"gt": 0.0}, "msg": "..."})
+    '> 0.0'
+    """
+    template = _ALLOWED.get(error.get("type", ""))
+    if template is not None:
+        try:
+            return template.format(**(error.get("ctx") or {}))
+        except (KeyError, IndexError):
+            pass
+    return str(error.get("msg", "")).removeprefix("Value error, ")
+
+
 def input_error(exc: ValidationError, where: str | None = None,
                 names: Mapping[str, str] | None = None,
                 messages: Mapping[str, str] | None = None) -> InputError:
@@ -56,8 +90,7 @@ def input_error(exc: ValidationError, where: str | None = None,
     field = (names or {}).get(path, path or "inputs")
     kind = err["type"]
     default = {"extra_forbidden": "no such field", "missing": "a value (required)"}
-    message = (messages or {}).get(kind) or default.get(kind) or \
-        err["msg"].removeprefix("Value error, ")
+    message = (messages or {}).get(kind) or default.get(kind) or allowed_text(err)
     return InputError(field, None if kind == "missing" else err.get("input"), message, where)
 
 

@@ -66,13 +66,10 @@ class SweepModel:
     summary
         One line for ``camber sweep --help`` and the results' attributes.
     check
-        Optional ``check(config)``, run for every case before anything is computed (cheap
-        conversions, e.g. of quantity strings); an :class:`InputError` it raises names a field
-        of the configuration and is reported with the field as written in the spec.
-    swept_checks_fail_cases
-        If True, a ``check`` error naming a *swept* field marks only those cases failed (with
-        the model's message: the sweep maps where the model holds); one naming a field of
-        ``[base]`` still refuses the spec. If False (default), every check error refuses it.
+        Optional ``check(config)``, run for every case before anything is computed (the
+        model's domain: material, N2, signs; no solving); an :class:`InputError` it raises
+        names a field of the configuration and refuses the whole spec, reported with the field
+        and the value as written in the spec, whether that field is in ``[base]`` or swept.
     """
 
     name: str
@@ -80,12 +77,11 @@ class SweepModel:
     solve: Callable[[BaseModel], xr.Dataset]
     summary: str = ""
     check: Callable[[BaseModel], object] | None = None
-    swept_checks_fail_cases: bool = False
 
     @classmethod
     def from_model(cls, model: Model,
-                   results: Callable[[object, object], xr.Dataset] | None = None,
-                   swept_checks_fail_cases: bool = False) -> SweepModel:
+                   results: Callable[[object, object], xr.Dataset] | None = None
+                   ) -> SweepModel:
         """The sweep model of a contract :class:`camber.models.Model`.
 
         ``results(problem, solution)`` reduces one case to its sweep results (default: the
@@ -94,8 +90,7 @@ class SweepModel:
         ``model.problem``).
         """
         return cls(model.name, model.inputs, _ContractSolve(model, results), model.summary,
-                   check=model.check or model.problem,
-                   swept_checks_fail_cases=swept_checks_fail_cases)
+                   check=model.check or model.problem)
 
 
 #: name -> "module:attribute" of a :class:`SweepModel`; imported lazily.

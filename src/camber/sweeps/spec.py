@@ -21,8 +21,13 @@
 Dimensions are the ``[sweep]`` entries in file order, then the ``[zip.NAME]`` groups in file order;
 the cases are their outer product. A swept value replaces the base value. Nested configuration
 fields are written with dots (``"geometry.width" = [...]`` or ``geometry.width = [...]``).
-Every case is validated by the model's configuration class before anything runs; an error names
-the field as it is written in the spec (``sweep.slope``, ``base.alpha``, ``zip.run.flux``).
+Every case is validated before anything runs, by the model's configuration class and by the
+model's check (which builds the case's problem, e.g. its material and N2, without solving it): a
+value outside what the model can use refuses the whole spec, wherever it is written. The error
+names the field as it is written in the spec, a swept value with its position in its list
+(``sweep.n2[3]``, ``base.alpha``, ``zip.run.flux[1]``), the value as written (``'-75 g/s'``, not
+its SI value) and the spec file. Only what solving alone finds (a solver that does not converge, a
+slope without a steady channel) is a failed case.
 """
 
 from __future__ import annotations
@@ -41,6 +46,7 @@ from pydantic import BaseModel, ValidationError
 
 from camber import __version__
 from camber.errors import InputError
+from camber.models.contract import allowed_text
 from camber.sweeps.quantities import QuantityUnit, to_quantity, to_si, units
 from camber.sweeps.registry import CaseConfig, SweepModel, get_model
 
@@ -116,6 +122,7 @@ class SweepSpec:
     base: dict[str, Any]
     axes: tuple[Axis, ...]
     text: str
+    source: str | None = None  # the spec file (named in the errors of the case validation)
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -212,7 +219,7 @@ def parse_spec(text: str, where: str | None = None) -> SweepSpec:
         axes.append(Axis(group, coords, points, zipped=True))
 
     spec = SweepSpec(model=model, model_name=raw["model"], description=description,
-                     base=base, axes=tuple(axes), text=text)
+                     base=base, axes=tuple(axes), text=text, source=where)
     if spec.size > MAX_CASES:
         raise InputError("sweep", " x ".join(f"{a.name} ({len(a)})" for a in axes),
                          f"at most {MAX_CASES} cases in all (this spec has {spec.size}); split "
@@ -368,8 +375,6 @@ def _set_path(config: dict[str, Any], path: str, value: Any) -> None:
 
 def _build_cases(spec: SweepSpec) -> list[Case]:
     cases = []
-    owners = {c.parameter: (f"zip.{a.name}.{c.parameter}" if a.zipped else f"sweep.{a.name}")
-              for a in spec.axes for c in a.coordinates}
     for index in itertools.product(*(range(len(a)) for a in spec.axes)):
         raw = copy.deepcopy(spec.base)
         for axis, i in zip(spec.axes, index, strict=True):
@@ -378,28 +383,53 @@ def _build_cases(spec: SweepSpec) -> list[Case]:
         try:
             config = spec.model.config.model_validate(raw)
         except ValidationError as exc:
-            raise _input_error(exc, owners, spec, index) from None
+            raise _input_error(exc, spec, index) from None
         if spec.model.check is not None:
             try:
                 spec.model.check(config)
             except InputError as exc:
-                if not (spec.model.swept_checks_fail_cases and exc.field in owners):
-                    field = owners.get(exc.field, f"base.{exc.field}")
-                    raise InputError(field, exc.value, exc.allowed,
-                                     _where(spec, index)) from None
+                written = _as_written(spec, index, exc.field)
+                field, value = written if written else (f"base.{exc.field}", exc.value)
+                raise InputError(field, value, exc.allowed, _where(spec, index)) from None
         cases.append(Case(index, config, case_identity(spec.model.name, config)))
     return cases
 
 
-def _input_error(exc: ValidationError, owners: dict[str, str], spec: SweepSpec,
-                 index: tuple[int, ...]) -> InputError:
+_UNSET = object()
+
+
+def _as_written(spec: SweepSpec, index: tuple[int, ...], path: str) -> tuple[str, Any] | None:
+    """The configuration field ``path`` of case ``index`` as the spec writes it, and its value
+    as written: ``("sweep.n2[3]", 1.5)``, ``("zip.run.flux[0]", "31 g/s")``,
+    ``("base.mass_flux", "-75 g/s")``; None if the spec does not write it (a default)."""
+    for axis, i in zip(spec.axes, index, strict=True):
+        if path in axis.points[i]:
+            owner = f"zip.{axis.name}.{path}" if axis.zipped else f"sweep.{path}"
+            return f"{owner}[{i}]", _written_value(axis.points[i][path])
+    node: Any = spec.base
+    for part in path.split("."):
+        node = node.get(part, _UNSET) if isinstance(node, dict) else _UNSET
+    return None if node is _UNSET else (f"base.{path}", node)
+
+
+def _written_value(value: Any) -> Any:
+    """A swept value as the user reads it: a range's quantity as ``'28.5 deg'``."""
+    if hasattr(value, "magnitude") and hasattr(value, "units"):
+        return f"{float(value.magnitude):g} {value.units:~}"
+    return value
+
+
+def _input_error(exc: ValidationError, spec: SweepSpec, index: tuple[int, ...]) -> InputError:
     """The first pydantic error as an InputError naming the field as written in the spec."""
     errors = exc.errors()
     err = next((e for e in errors if e["type"] != "missing"), errors[0])  # given values first
     path = ".".join(str(p) for p in err["loc"])
-    field = owners.get(path, f"base.{path}" if path else "base")
+    written = _as_written(spec, index, path) if path else None
+    field = written[0] if written else (f"base.{path}" if path else "base")
     value = None if err["type"] == "missing" else err.get("input")
-    message = err["msg"].removeprefix("Value error, ")
+    if written is not None and not isinstance(value, dict):
+        value = written[1]
+    message = allowed_text(err)
     if err["type"] == "extra_forbidden":
         message = "a field the model knows (this one is not)"
     elif err["type"] == "missing":
@@ -408,6 +438,6 @@ def _input_error(exc: ValidationError, owners: dict[str, str], spec: SweepSpec,
 
 
 def _where(spec: SweepSpec, index: tuple[int, ...]) -> str | None:
-    if not spec.axes:
-        return None
-    return "case " + ", ".join(f"{a.name}[{i}]" for a, i in zip(spec.axes, index, strict=True))
+    case = ", ".join(f"{a.name}[{i}]" for a, i in zip(spec.axes, index, strict=True))
+    parts = [p for p in (spec.source, f"case {case}" if case else None) if p]
+    return "; ".join(parts) or None

@@ -48,5 +48,5 @@ def results(run, solution) -> xr.Dataset:
     return ds
 
 
-#: an N2 or material the channel cannot use in [base] refuses the spec; swept, it fails its cases
-MODEL = SweepModel.from_model(CONTRACT, results, swept_checks_fail_cases=True)
+#: an N2, material or flux sign the channel cannot use refuses the spec (in [base] or swept)
+MODEL = SweepModel.from_model(CONTRACT, results)

@@ -71,8 +71,8 @@ def results(run, result) -> xr.Dataset:
     })
 
 
-#: N2 (or any value) outside the theory in [base] refuses the spec; swept, it fails its cases
-MODEL = SweepModel.from_model(CONTRACT, results, swept_checks_fail_cases=True)
+#: N2 (or any value) outside the theory refuses the spec (in [base] or swept)
+MODEL = SweepModel.from_model(CONTRACT, results)
 
 #: The [base] of the benchmark and of examples/sweeps (illustrative laboratory numbers).
 BENCHMARK_BASE = '''slope = "32 deg"
