@@ -1,7 +1,8 @@
 """The hostile-input table: one row per malformed input, for every command of camber.
 
 Each :class:`Hostile` row gives the command line (``{d}`` is the case's own empty folder), the
-files to create there first (text or bytes), the exit status expected and a fragment the one
+files to create there first (text, bytes, or a function returning them, called when the row
+runs), the exit status expected and a fragment the one
 error line must contain — the field as the user wrote it. ``tests/hostile/test_refusals.py``
 runs every row and checks, for all of them: exactly one line on stderr, starting
 ``camber: error:``, nothing on stdout, no file created, and every file that was there before
@@ -13,7 +14,9 @@ expected failure, so that fixing it turns the suite red until the mark is remove
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 
 from tests.hostile import inputs as I  # noqa: N812
@@ -29,7 +32,7 @@ class Hostile:
     id: str
     argv: tuple[str, ...]
     message: str
-    files: dict[str, str | bytes] = field(default_factory=dict)
+    files: dict[str, str | bytes | Callable[[], bytes]] = field(default_factory=dict)
     exit: int = 2
     xfail: str | None = None
     isolate: bool = False  # run in a subprocess with a timeout (a hang would stop pytest)
@@ -558,6 +561,194 @@ case("verify/json-and-latex-same", ["verify", "--json", "{d}/v.out", "--latex", 
      "--latex")
 case("verify/json-unwritable", ["verify", "--json", UNWRITABLE + ".json"], "--json")
 case("verify/unknown-option", ["verify", "--colour", "red"], "--colour")
+
+# ================================================================================ camber dem
+DSPEC = "{d}/spec.toml"
+DOUT = "{d}/dem.nc"
+
+
+def dem(id, command, spec, message, extra=(), out=DOUT, files=None, **kw):  # noqa: A002
+    """A ``camber dem shear|chute SPEC`` row; every one is refused before LAMMPS starts."""
+    f = {"spec.toml": spec} if spec is not None else {}
+    f.update(files or {})
+    case(f"dem/{command}-{id}", ["dem", command, DSPEC, "--out", out, "--quiet", *extra],
+         message, f, **kw)
+
+
+for command, valid in (("shear", I.DEM_SHEAR_SPEC), ("chute", I.DEM_CHUTE_SPEC)):
+    case(f"dem/{command}-missing-spec", ["dem", command, "{d}/nope.toml", "--out", DOUT],
+         "nope.toml")
+    case(f"dem/{command}-directory-as-spec", ["dem", command, "{d}/sdir", "--out", DOUT],
+         "not a directory", {"sdir/x": "x"})
+    dem("not-utf8", command, I.NOT_UTF8 + valid.encode(), "UTF-8")
+    dem("invalid-toml", command, valid + "seed = \n", "valid TOML")
+    dem("unknown-key", command, valid + "colour = 3\n", "colour")
+    dem("seed-float", command, valid.replace("seed = 3", "seed = 1.5"), "seed")
+    dem("seed-text", command, valid.replace("seed = 3", 'seed = "3"'), "seed")
+    dem("seed-bool", command, valid.replace("seed = 3", "seed = true"), "seed")
+    dem("friction-negative", command, valid + "friction = -0.5\n", "friction")
+    dem("friction-text", command, valid + 'friction = "rough"\n', "friction")
+    dem("restitution-above-one", command, valid + "restitution = 1.5\n", "restitution")
+    dem("polydispersity-list", command, valid + "polydispersity = [0.1]\n", "polydispersity")
+    dem("stiffness-nan", command, valid + "stiffness = nan\n", "stiffness")
+    dem("out-exists", command, valid, "--out", files={"dem.nc": b"earlier"})
+    dem("out-is-directory", command, valid, "--out", out="{d}/odir", files={"odir/x": "x"})
+    dem("out-folder-missing", command, valid, "--out", out="{d}/no/dem.nc")
+    dem("plot-same-as-out", command, valid, "--plot", extra=["--plot", DOUT])
+    dem("plot-exists", command, valid, "--plot", extra=["--plot", "{d}/p.png"],
+        files={"p.png": b"old"})
+S_ = I.DEM_SHEAR_SPEC
+dem("empty-spec", "shear", "", "--inertial-number")
+dem("inertial-number-text", "shear", S_.replace("[0.1, 0.3]", '"fast"'), "--inertial-number")
+dem("inertial-number-above-two", "shear", S_.replace("[0.1, 0.3]", "[0.1, 3.0]"),
+    "--inertial-number")
+dem("inertial-number-zero", "shear", S_.replace("[0.1, 0.3]", "[0.0, 0.3]"), "--inertial-number")
+dem("inertial-number-repeated", "shear", S_.replace("[0.1, 0.3]", "[0.1, 0.1]"),
+    "--inertial-number")
+dem("inertial-number-table", "shear", S_.replace("[0.1, 0.3]", "{a = 1}"), "--inertial-number")
+dem("particles-too-few", "shear", S_.replace("particles = 200", "particles = 10"),
+    "particles (")
+dem("particles-float", "shear", S_.replace("particles = 200", "particles = 200.5"),
+    "particles (")
+dem("strain-negative", "shear", S_.replace("strain = 2.0", "strain = -2.0"), "strain (")
+dem("workers-text", "shear", S_ + 'workers = "2"\n', "--workers")
+dem("particles-option-too-few", "shear", S_, "--particles: got 10",
+    extra=["--particles", "10"])
+C_ = I.DEM_CHUTE_SPEC
+dem("empty-spec", "chute", "", "--slope")
+dem("slope-no-unit", "chute", C_.replace('"24 deg"', '"24"'), "--slope")
+dem("slope-length", "chute", C_.replace('"24 deg"', '"24 m"'), "--slope")
+dem("slope-number", "chute", C_.replace('"24 deg"', "24"), "--slope")
+dem("height-text", "chute", C_.replace("height = 10.0", 'height = "tall"'), "height")
+dem("height-too-small", "chute", C_.replace("height = 10.0", "height = 1.0"), "height")
+dem("height-nan", "chute", C_.replace("height = 10.0", "height = nan"), "height")
+dem("base-malformed", "chute", C_.replace('"10x6"', '"10 by 6"'), "--base")
+dem("base-too-small", "chute", C_.replace('"10x6"', '"1x1"'), "base")
+dem("time-negative", "chute", C_.replace("time = 40.0", "time = -20.0"), "time")
+dem("time-text", "chute", C_.replace("time = 40.0", 'time = "long"'), "time")
+dem("bin-height-too-large", "chute", C_ + "bin_height = 50.0\n", "bin_height")
+
+# ================================================================================ camber calibrate
+DEM = "{d}/dem.nc"
+MOUT = "{d}/material.toml"
+
+
+def calibrate(id, message, dem_file=I.dem_file, extra=(), out=MOUT, files=None,  # noqa: A002
+              **kw):
+    """A ``camber calibrate DEM --out MATERIAL`` row; ``dem_file`` makes the DEM file's bytes
+    when the row runs (None: no file)."""
+    f = {"dem.nc": dem_file} if dem_file is not None else {}
+    f.update(files or {})
+    case(f"calibrate/{id}", ["calibrate", DEM, "--out", out, *extra], message, f, **kw)
+
+
+def _set(name, index, value, ds):
+    ds[name][index] = value
+    return ds
+
+
+def _attr(name, key, value, ds):
+    """Attribute ``key`` of variable ``name`` (None: of the file) set to ``value`` (None:
+    removed)."""
+    attrs = (ds if name is None else ds[name]).attrs
+    if value is None:
+        attrs.pop(key, None)
+    else:
+        attrs[key] = value
+    return ds
+
+
+def _drop(name, ds):
+    return ds.drop_vars(name)
+
+
+def _retype(name, dtype, ds):
+    ds[name] = ds[name].astype(dtype)
+    return ds
+
+
+def _status(values, ds):
+    ds["status"] = ("inertial_number", list(values))
+    return ds
+
+
+def _imposed(values, ds):
+    return ds.assign_coords(inertial_number=("inertial_number", list(values),
+                                             ds["inertial_number"].attrs))
+
+
+def _first(n, ds):
+    return ds.isel(inertial_number=slice(0, n))
+
+
+def _transpose(name, ds):
+    ds[name] = ds[name].transpose(*reversed(ds[name].dims))
+    return ds
+
+
+def _dem(*edit):
+    """The DEM file after one edit (made when the row runs, cached)."""
+    return partial(I.dem_file, partial(*edit))
+
+
+case("calibrate/missing-file", ["calibrate", "{d}/nope.nc", "--out", MOUT], "nope.nc")
+case("calibrate/directory-as-file", ["calibrate", "{d}/ddir", "--out", MOUT], "not a directory",
+     {"ddir/x": "x"})
+calibrate("empty-file", "0 bytes", dem_file=b"")
+calibrate("text-file", "HDF5 signature", dem_file="inertial_number,mu\n0.1,0.4\n")
+calibrate("not-utf8-bytes", "HDF5 signature", dem_file=I.NOT_UTF8 * 4)
+calibrate("truncated", "truncated or corrupt", dem_file=lambda: I.dem_file()[:4096])
+calibrate("truncated-half", "truncated or corrupt",
+          dem_file=lambda: I.dem_file()[:len(I.dem_file()) // 2])
+calibrate("hdf5-signature-only", "truncated or corrupt",
+          dem_file=b"\x89HDF\r\n\x1a\n" + b"0" * 64)
+calibrate("format-missing", "got None; allowed: 'camber-dem-shear/1'",
+          dem_file=_dem(_attr, None, "format", None))
+calibrate("profile-data-netcdf", "got 'camber-profiles-1'; allowed: 'camber-dem",
+          dem_file=I.profile_netcdf)
+calibrate("format-other", "got 'camber-dem-shear/2'",
+          dem_file=_dem(_attr, None, "format", "camber-dem-shear/2"))
+calibrate("variable-missing", "'n2'", dem_file=_dem(_drop, "n2"))
+calibrate("stderr-missing", "n2_stderr", dem_file=_dem(_drop, "n2_stderr"))
+calibrate("series-missing", "stress", dem_file=_dem(_drop, "stress"))
+calibrate("units-wrong", "got 'Pa'; allowed: '1' (the format's reduced units)",
+          dem_file=_dem(_attr, "friction_coefficient", "units", "Pa"))
+calibrate("units-si-pressure", "got 'Pa'; allowed: 'P0'",
+          dem_file=_dem(_attr, "pressure", "units", "Pa"))
+calibrate("units-missing", "shear_rate.units (",
+          dem_file=_dem(_attr, "shear_rate", "units", None))
+calibrate("values-text", "got 'values of type <U", dem_file=_dem(_retype, "n2", str))
+calibrate("dimensions-transposed", "got \"dimensions ('component', 'sample', 'inertial_number')\"",
+          dem_file=_dem(_transpose, "stress"))
+calibrate("nan-value", "n2 (", dem_file=_dem(_set, "n2", 1, float("nan")))
+calibrate("nan-value-names-the-run", "inertial_number = 0.03",
+          dem_file=_dem(_set, "n2", 1, float("nan")))
+calibrate("inf-value", "friction_coefficient (", dem_file=_dem(_set, "friction_coefficient", 0,
+                                                              float("inf")))
+calibrate("zero-stderr", "n1_stderr (", dem_file=_dem(_set, "n1_stderr", 2, 0.0))
+calibrate("negative-stderr", "volume_fraction_stderr (",
+          dem_file=_dem(_set, "volume_fraction_stderr", 0, -0.01))
+calibrate("measured-I-negative", "inertial_number_measured (",
+          dem_file=_dem(_set, "inertial_number_measured", 3, -0.3))
+calibrate("imposed-I-nan", "inertial_number (", dem_file=_dem(_imposed, (float("nan"), 0.03,
+                                                                          0.1, 0.3)))
+calibrate("imposed-I-repeated", "inertial_number (", dem_file=_dem(_imposed, (0.01, 0.03, 0.1,
+                                                                              0.1)))
+calibrate("two-runs", "at least 3 finished runs", dem_file=_dem(_first, 2))
+calibrate("two-finished", "at least 3 finished runs",
+          dem_file=_dem(_status, ("finished", "failed", "failed", "finished")))
+calibrate("status-unknown", "status", dem_file=_dem(_status, ("finished", "done", "finished",
+                                                             "finished")))
+calibrate("grain-diameter-negative", "--grain-diameter", extra=["--grain-diameter", "-0.5 mm"])
+calibrate("grain-diameter-time", "--grain-diameter", extra=["--grain-diameter", "0.5 s"])
+calibrate("grain-density-text", "--grain-density", extra=["--grain-density", "heavy"])
+calibrate("name-invalid", "--name", extra=["--name", "Bad Name"])
+calibrate("out-exists", "--out", files={"material.toml": "earlier"})
+calibrate("out-is-directory", "--out", out="{d}/odir", files={"odir/x": "x"})
+calibrate("out-folder-missing", "--out", out="{d}/no/material.toml")
+calibrate("out-unwritable", "--out", out=UNWRITABLE + ".toml")
+calibrate("plot-same-as-out", "--plot", extra=["--plot", MOUT])
+calibrate("plot-exists", "--plot", extra=["--plot", "{d}/c.png"], files={"c.png": b"old"})
 
 # ================================================================================ camber itself
 case("camber/unknown-command", ["frobnicate"], "frobnicate")

@@ -7,6 +7,8 @@ exactly that thing.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from camber.sweeps.models.section import BENCHMARK_SPEC
@@ -102,3 +104,37 @@ n2 = [-0.1, 0.0]
 """
 
 NOT_UTF8 = b"# source: \xff\xfe latin-1 \xe9\n"
+
+# -- camber dem shear / dem chute: TOML specs ---------------------------------------------------
+DEM_SHEAR_SPEC = "inertial_number = [0.1, 0.3]\nparticles = 200\nstrain = 2.0\nseed = 3\n"
+DEM_CHUTE_SPEC = 'slope = "24 deg"\nheight = 10.0\nbase = "10x6"\ntime = 40.0\nseed = 3\n'
+
+# -- camber calibrate: a camber dem shear file (synthetic runs through the real file format) ----
+#: imposed inertial numbers of the synthetic file (4 finished runs: mu(I) has 3 parameters)
+DEM_INERTIAL_NUMBERS = (0.01, 0.03, 0.1, 0.3)
+
+
+@functools.cache
+def dem_dataset():
+    """A valid ``camber dem shear`` Dataset from known laws (tests/calibration/synthetic.py;
+    not measured), made once per process."""
+    from tests.calibration.synthetic import synthetic_dem
+
+    return synthetic_dem(np.random.default_rng(7), list(DEM_INERTIAL_NUMBERS), blocks=32)
+
+
+@functools.cache
+def dem_file(edit=None) -> bytes:
+    """The bytes of the valid DEM file, or of the file after ``edit(ds) -> ds`` (a function
+    that changes one thing)."""
+    ds = dem_dataset().copy(deep=True)
+    if edit is not None:
+        ds = edit(ds)
+    return bytes(ds.to_netcdf(engine="h5netcdf"))
+
+
+def profile_netcdf() -> bytes:
+    """The profile data of ``camber fit`` as NetCDF: a valid file of another format."""
+    from camber.io.profiles import parse_profiles_csv
+
+    return bytes(parse_profiles_csv(FIT_CSV).to_netcdf(engine="h5netcdf"))

@@ -43,6 +43,8 @@ def snapshot(folder: Path) -> dict[str, bytes | None]:
 
 def materialise(row: Hostile, folder: Path) -> list[str]:
     for name, content in row.files.items():
+        if callable(content):  # made when the row runs (a binary file that takes time to make)
+            content = content()
         target = folder / name
         target.parent.mkdir(parents=True, exist_ok=True)
         if isinstance(content, bytes):

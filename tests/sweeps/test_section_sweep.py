@@ -51,7 +51,8 @@ def test_section_sweep_equals_serial_loop(dask_client, tmp_path):
 
 
 @pytest.mark.parametrize("edit, field", [
-    (('flow.slope = ["20 deg", "30 deg"]', 'flow.slope = ["20 kg", "30 deg"]'), "sweep.flow.slope"),
+    (('flow.slope = ["20 deg", "30 deg"]', 'flow.slope = ["20 kg", "30 deg"]'),
+     "sweep.flow.slope[0]"),
     (('depth = "10 mm"', 'depth = "10 s"'), "base.geometry.depth"),
     (('nz = 12', 'nz = 12\nnx = 3'), "base.grid.nx"),
     (('flow.slope = ["20 deg", "30 deg"]', 'flow.angle = ["20 deg"]'), "sweep.flow.angle"),

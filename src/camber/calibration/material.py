@@ -26,7 +26,8 @@ from camber import __version__
 from camber.calibration.forms import Fit, LawChoice, choose_law, fit_form
 from camber.errors import InputError
 
-__all__ = ["Calibration", "calibrate_dataset", "material_text", "QUANTITIES", "file_sha256"]
+__all__ = ["Calibration", "calibrate_dataset", "calibration_points", "material_text",
+           "QUANTITIES", "file_sha256"]
 
 #: material table -> (variable of the DEM file, description)
 QUANTITIES = {
@@ -81,26 +82,60 @@ def _run_description(ds: xr.Dataset) -> str:
             f"{a.get('dem_stiffness')}; {a.get('source', 'LAMMPS')}")
 
 
-def calibrate_dataset(ds: xr.Dataset, source: str | Path) -> Calibration:
-    """Fit the laws to the finished runs of a ``camber dem shear`` Dataset read from ``source``."""
+def calibration_points(ds: xr.Dataset, source: str | Path
+                       ) -> tuple[dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
+                                  list[float]]:
+    """The points (I, y, stderr) of each fitted law, by material table, from the finished runs
+    of a checked ``camber dem shear`` Dataset, and the imposed I of the unsteady ones used.
+
+    A finished run must have a finite, positive measured I and finite values with standard
+    errors > 0 (weights of the fit); an InputError names the variable, the imposed I and the
+    file otherwise. At least 3 finished runs (μ(I) has 3 parameters).
+    """
     from camber.dem.dataset import check_shear_dataset
 
-    check_shear_dataset(ds, str(source))
-    finished = (ds["status"] == "finished").values.ravel() if "status" in ds else None
-    I = ds["inertial_number_measured"].values.ravel()
-    keep = np.isfinite(I) if finished is None else finished & np.isfinite(I)
-    if keep.sum() < 3:
-        raise InputError("inertial_number", int(keep.sum()),
-                         "at least 3 finished runs to fit mu(I) (3 parameters)", where=str(source))
-    steady = ds["steady"].values.ravel()
-    unsteady = [float(v) for v, s, k in zip(ds["inertial_number"].values.ravel(), steady, keep,
-                                            strict=True) if k and s < 0.5]
-    laws, points = {}, {}
+    where = str(source)
+    check_shear_dataset(ds, where)
+    imposed = np.asarray(ds["inertial_number"].values, dtype=float).ravel()
+    finished = (ds["status"] == "finished").values.ravel() if "status" in ds \
+        else np.ones(imposed.size, dtype=bool)
+    I = np.asarray(ds["inertial_number_measured"].values, dtype=float).ravel()
+    if finished.sum() < 3:
+        raise InputError("inertial_number", int(finished.sum()),
+                         "at least 3 finished runs to fit mu(I) (3 parameters)", where=where)
+    checks = [("inertial_number_measured", I, lambda v: np.isfinite(v) & (v > 0),
+               "a finite measured inertial number > 0 in every finished run")]
+    for var, _ in QUANTITIES.values():
+        checks.append((var, np.asarray(ds[var].values, dtype=float).ravel(), np.isfinite,
+                       "a finite value in every finished run"))
+        checks.append((var + "_stderr", np.asarray(ds[var + "_stderr"].values,
+                                                   dtype=float).ravel(),
+                       lambda v: np.isfinite(v) & (v > 0),
+                       "a finite standard error > 0 in every finished run (a fit weight)"))
+    for name, values, good, allowed in checks:
+        with np.errstate(invalid="ignore"):
+            bad = finished & ~good(values)
+        if bad.any():
+            k = int(np.flatnonzero(bad)[0])
+            raise InputError(name, float(values[k]), allowed,
+                             where=f"{where}, inertial_number = {imposed[k]:g}")
+    steady = np.asarray(ds["steady"].values, dtype=float).ravel()
+    unsteady = [float(v) for v, s, k in zip(imposed, steady, finished, strict=True)
+                if k and not s >= 0.5]
+    points = {}
     for table, (var, _) in QUANTITIES.items():
-        y = ds[var].values.ravel()[keep]
-        s = ds[var + "_stderr"].values.ravel()[keep]
-        x = I[keep]
-        points[table] = (x, y, s)
+        y = np.asarray(ds[var].values, dtype=float).ravel()[finished]
+        s = np.asarray(ds[var + "_stderr"].values, dtype=float).ravel()[finished]
+        points[table] = (I[finished], y, s)
+    return points, unsteady
+
+
+def calibrate_dataset(ds: xr.Dataset, source: str | Path) -> Calibration:
+    """Fit the laws to the finished runs of a ``camber dem shear`` Dataset read from ``source``
+    (the points of :func:`calibration_points`)."""
+    points, unsteady = calibration_points(ds, source)
+    laws = {}
+    for table, (x, y, s) in points.items():
         if table == "friction":
             fit = fit_form("jop-forterre-pouliquen", x, y, s)
             laws[table] = LawChoice(chosen=fit, candidates={fit.form.name: fit})

@@ -30,9 +30,8 @@ def calibrate(
 ) -> int:
     """Fit mu(I) (Jop-Forterre-Pouliquen) and phi(I), N1(I), N2(I) (constant, linear or
     saturating, chosen by AICc) with 95 % intervals from the DEM errors; write a material."""
-    import xarray as xr
-
     from camber.calibration.material import QUANTITIES, calibrate_dataset, material_text
+    from camber.dem.dataset import read_shear_file
     from camber.io.atomic import check_writable, write_file_atomic
     from camber.units import parse_quantity
 
@@ -50,12 +49,7 @@ def calibrate(
         raise InputError("--grain-diameter", grain_diameter, "> 0")
     if not rho > 0:
         raise InputError("--grain-density", grain_density, "> 0")
-    try:
-        with xr.open_dataset(dem, engine="h5netcdf") as handle:
-            ds = handle.load()
-    except (OSError, ValueError) as exc:
-        raise InputError("DEM", str(dem), f"a readable NetCDF file ({exc})") from None
-    cal = calibrate_dataset(ds, dem)
+    cal = calibrate_dataset(read_shear_file(dem, "DEM"), dem)
     text = material_text(cal, name, grain_diameter, grain_density)
     png = None
     if plot is not None:

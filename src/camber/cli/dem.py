@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 import json
-import tomllib
+import math
 from pathlib import Path
 from typing import Annotated
 
@@ -58,6 +58,34 @@ CHUTE_KEYS = ("slope", "height", "base", "time", "seed", "friction", "restitutio
               "polydispersity", "stiffness", "block_time", "bin_height")
 
 
+#: the numeric keys of a ``camber dem chute`` spec and their type (the options of the same
+#: names are converted by the command-line parser; a spec's values are checked here)
+CHUTE_NUMBERS = {"height": float, "time": float, "seed": int, "friction": float,
+                 "restitution": float, "polydispersity": float, "stiffness": float,
+                 "block_time": float, "bin_height": float}
+
+
+def check_numbers(table: dict, types: dict[str, type], where: str | None) -> None:
+    """Refuse a spec value of the wrong type (a string, a list, a boolean, 1.5 for an integer)
+    before it reaches the parameter classes (InputError naming the key)."""
+    for key, kind in types.items():
+        value = table.get(key)
+        if value is None or isinstance(value, bool):
+            if isinstance(value, bool):
+                raise InputError(key, value, "an integer" if kind is int else "a number", where)
+            continue
+        if not isinstance(value, int if kind is int else int | float):
+            raise InputError(key, value, "an integer" if kind is int else "a number", where)
+
+
+def named(key: str, value, allowed: str, given: dict, spec: Path | None) -> InputError:
+    """An InputError naming what the user wrote: the option ``--key`` if it was given on the
+    command line, else the key of the spec file (with the file)."""
+    if spec is None or given.get(key) is not None:
+        return InputError("--" + key.replace("_", "-"), value, allowed)
+    return InputError(key, value, allowed, str(spec))
+
+
 def read_shear_spec(path: Path) -> dict:
     """The keys of a ``camber dem shear`` TOML spec (:data:`SHEAR_KEYS`)."""
     return read_spec(path, SHEAR_KEYS)
@@ -65,12 +93,9 @@ def read_shear_spec(path: Path) -> dict:
 
 def read_spec(path: Path, keys: tuple[str, ...]) -> dict:
     """The table of a ``camber dem`` TOML spec, refusing any key not in ``keys``."""
-    try:
-        table = tomllib.loads(path.read_text())
-    except OSError as exc:
-        raise InputError("SPEC", str(path), f"a readable TOML file ({exc.strerror})") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError("SPEC", str(path), f"valid TOML ({exc})") from None
+    from camber.io.text import read_toml_file
+
+    table, _ = read_toml_file(path, "SPEC")
     unknown = sorted(set(table) - set(keys))
     if unknown:
         raise InputError(unknown[0], table[unknown[0]], f"one of the keys {list(keys)}",
@@ -138,6 +163,9 @@ def shear(
         check_writable(plot, force, "--plot")
         if plot.resolve() == out.resolve():
             raise InputError("--plot", str(plot), "a file different from --out")
+    for key, value in table.items():  # NaN and inf have no JSON form in the spec text
+        if isinstance(value, float) and not math.isfinite(value):
+            raise named(key, value, "a finite number", given, spec)
     base = "\n".join(f"{k} = {json.dumps(v)}" for k, v in sorted(table.items()))
     text = (f'model = "dem-shear"\ndescription = "camber dem shear"\n[base]\n{base}\n'
             f"[sweep]\ninertial_number = {json.dumps(values)}\n")
@@ -145,9 +173,7 @@ def shear(
         loaded = parse_spec(text, where=str(spec) if spec else "options")
     except InputError as exc:  # named as the user wrote it: the option, or the spec's key
         key = exc.field.removeprefix("base.").split("[")[0].removeprefix("sweep.")
-        if key == "inertial_number" or given.get(key) is not None:
-            raise InputError("--" + key.replace("_", "-"), exc.value, exc.allowed) from None
-        raise InputError(key, exc.value, exc.allowed, str(spec) if spec else None) from None
+        raise named(key, exc.value, exc.allowed, given, spec) from None
     load_lammps()  # a clear error (exit 2) before any work if LAMMPS cannot load
     console = Console(stderr=True, soft_wrap=True, highlight=False)
     work = out.with_name(out.name + ".sweep")
@@ -238,6 +264,7 @@ def chute(
     from camber.units import parse_quantity
 
     table = read_spec(spec, CHUTE_KEYS) if spec is not None else {}
+    check_numbers(table, CHUTE_NUMBERS, str(spec) if spec else None)
     given = {"slope": slope, "height": height, "base": base, "time": duration, "seed": seed,
              "friction": friction, "restitution": restitution,
              "polydispersity": polydispersity, "stiffness": stiffness,
@@ -259,11 +286,10 @@ def chute(
     kwargs.update(table)
     try:
         params = ChuteParameters(**kwargs)
-    except InputError as exc:  # name the option, not the parameter
-        option = {"base_length": "--base", "base_width": "--base", "duration": "--time"}.get(
-            exc.field, "--" + exc.field.replace("_", "-"))
-        raise InputError(option, exc.value, exc.allowed, str(spec) if spec else None
-                         ) from None
+    except InputError as exc:  # name the option or the spec's key, not the parameter
+        key = {"base_length": "base", "base_width": "base", "duration": "time"}.get(
+            exc.field, exc.field)
+        raise named(key, exc.value, exc.allowed, given, spec) from None
     check_writable(out, force, "--out")
     if plot is not None:
         check_writable(plot, force, "--plot")

@@ -5,14 +5,19 @@ Flyvbjerg–Petersen standard errors (``NAME`` and ``NAME_stderr``), the pressur
 its target, the strain discarded and averaged, and the full block series — the stress tensor
 ``stress(sample, component)`` and the volume fraction, shear rate, time and strain of every
 block. :func:`shear_dataset` turns the sweep's assembled results into the file written by the
-command; :func:`check_shear_dataset` checks that a file has every variable (used by
-``camber calibrate`` before it fits).
+command; :func:`read_shear_file` reads such a file back (``camber calibrate``) and
+:func:`check_shear_dataset` checks it: the format, every variable with its dimensions, a
+numeric type and its units, and the imposed inertial numbers.
 
 All values are in the DEM's reduced units: lengths in the mean diameter d, density in ρ_s,
 stresses in the target mean pressure P₀, times in d sqrt(ρ_s/P₀) (docs/dem.md §1).
 """
 
 from __future__ import annotations
+
+import io
+import os
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
@@ -21,7 +26,8 @@ from camber.dem.analysis import AVERAGED, ShearSummary, summarise
 from camber.dem.shear import STRESS_COMPONENTS, ShearRun
 from camber.errors import InputError
 
-__all__ = ["VARIABLES", "case_dataset", "shear_dataset", "check_shear_dataset", "FORMAT"]
+__all__ = ["VARIABLES", "case_dataset", "shear_dataset", "check_shear_dataset",
+           "read_shear_file", "FORMAT"]
 
 FORMAT = "camber-dem-shear/1"  #: the ``format`` attribute of the file
 
@@ -139,8 +145,64 @@ def shear_dataset(results: xr.Dataset, settings: dict, lammps_version: int) -> x
     return ds
 
 
+_HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"  # a NetCDF4 file is an HDF5 file
+
+
+def read_shear_file(path: str | os.PathLike, field: str = "DEM") -> xr.Dataset:
+    """Read a ``camber dem shear`` file (NetCDF4) and check it (:func:`check_shear_dataset`).
+
+    Every problem is an :class:`camber.errors.InputError` naming ``field`` (the argument the
+    file came from) or the variable at fault, and the file: missing, a directory, unreadable,
+    not NetCDF4, truncated or corrupt, another format, a variable missing or of the wrong
+    dimensions, type or units.
+    """
+    shown = str(path)
+    target = Path(path)
+    kind = "camber dem shear file (NetCDF4)"
+    if target.is_dir():
+        raise InputError(field, shown, f"a {kind}, not a directory")
+    try:
+        data = target.read_bytes()
+    except FileNotFoundError:
+        raise InputError(field, shown, f"an existing {kind}") from None
+    except OSError as exc:
+        raise InputError(field, shown, f"a readable {kind} ({exc.strerror or exc})") from None
+    if not data.startswith(_HDF5_SIGNATURE):
+        raise InputError(field, shown, f"a {kind}; this file does not start with the HDF5 "
+                         f"signature ({len(data)} bytes)")
+    try:
+        with xr.open_dataset(io.BytesIO(data), engine="h5netcdf") as opened:
+            ds = opened.load()
+    except Exception as exc:  # noqa: BLE001 - h5py raises many types on corrupt files
+        raise InputError(field, shown, f"a readable {kind}; it is truncated or corrupt "
+                         f"({type(exc).__name__})") from None
+    check_shear_dataset(ds, shown)
+    return ds
+
+
+def _expected_dims() -> dict[str, tuple[str, ...]]:
+    dims = {name: ("inertial_number",) for name in (*VARIABLES, *_SCALARS)}
+    dims.update({f"{name}_stderr": ("inertial_number",) for name in VARIABLES})
+    dims.update({name: ("inertial_number", "sample") for name in _SERIES})
+    dims["stress"] = ("inertial_number", "sample", "component")
+    dims["sample_torque_density"] = ("inertial_number", "sample", "axis")
+    return dims
+
+
+def _expected_units() -> dict[str, str]:
+    units = {name: u for name, (_, u) in (*VARIABLES.items(), *_SCALARS.items(),
+                                          *_SERIES.items())}
+    units.update({f"{name}_stderr": u for name, (_, u) in VARIABLES.items()})
+    units["inertial_number"] = "1"
+    return units
+
+
 def check_shear_dataset(ds: xr.Dataset, where: str) -> None:
-    """Refuse a file that lacks a variable of the ``camber dem shear`` format (InputError)."""
+    """Refuse a file that is not in the ``camber dem shear`` format (InputError naming the
+    attribute or variable): the ``format`` attribute, every variable, its dimensions, a numeric
+    type and the units the format writes (reduced units: a file in other units is not one the
+    calibration can read), imposed inertial numbers finite, > 0 and distinct, and a ``status``
+    (if any) of ``finished``/``failed``."""
     if ds.attrs.get("format") != FORMAT:
         raise InputError("format", ds.attrs.get("format"), f"{FORMAT!r} (a camber dem shear "
                          "file)", where=where)
@@ -149,3 +211,26 @@ def check_shear_dataset(ds: xr.Dataset, where: str) -> None:
     missing = [name for name in needed if name not in ds.variables]
     if missing:
         raise InputError("variables", missing, "a complete camber dem shear file", where=where)
+    dims = _expected_dims()
+    for name, unit in _expected_units().items():
+        var = ds[name]
+        if name in dims and var.dims != dims[name]:
+            raise InputError(name, f"dimensions {var.dims}", f"dimensions {dims[name]}",
+                             where=where)
+        if var.dtype.kind not in "fiub":
+            raise InputError(name, f"values of type {var.dtype}", "numbers", where=where)
+        if var.attrs.get("units") != unit:
+            raise InputError(f"{name}.units", var.attrs.get("units"),
+                             f"{unit!r} (the format's reduced units)", where=where)
+    imposed = np.asarray(ds["inertial_number"].values, dtype=float)
+    if imposed.size == 0 or not (np.all(np.isfinite(imposed)) and np.all(imposed > 0)) \
+            or np.unique(imposed).size != imposed.size:
+        raise InputError("inertial_number", imposed.tolist()[:8], "imposed inertial numbers: "
+                         "at least one, each finite, > 0 and distinct", where=where)
+    if "status" in ds.variables:
+        status = ds["status"]
+        values = status.values.ravel().tolist()
+        if status.dims != ("inertial_number",) or any(v not in ("finished", "failed")
+                                                      for v in values):
+            raise InputError("status", values[:8], "'finished' or 'failed' per inertial "
+                             "number", where=where)
