@@ -312,19 +312,17 @@ section_edit("unknown-key", 'shape = "rectangle"', 'shape = "rectangle"\ncolour 
 section_edit("missing-slope", 'slope = "25 deg"', 'gravity = "9.81 m/s^2"', "flow.slope")
 section_edit("shape-unknown", '"rectangle"', '"hexagon"', "geometry.shape")
 section_edit("width-negative", '"50 mm"', '"-50 mm"', "geometry.width: got '-50 mm'")
-section_edit("width-zero", '"50 mm"', '"0 mm"', "geometry.width")
-section_edit("width-no-unit", '"50 mm"', '"50"', "geometry.width")
-section_edit("width-number", '"50 mm"', "50", "geometry.width")
-section_edit("width-mass", '"50 mm"', '"50 kg"', "geometry.width")
-section_edit("width-text", '"50 mm"', '"wide"', "geometry.width")
-section_edit("width-nan", '"50 mm"', '"nan mm"', "geometry.width")
-section_edit("width-expression", '"50 mm"', '"(25+25) mm"', "geometry.width")
-section_edit("width-power-tower", '"50 mm"', '"9**9**9 mm"', "geometry.width")
+#: one value of the valid config replaced: (field, its value there, {label: the bad value})
+for name, valid, bad in [
+        ("geometry.width", '"50 mm"', {
+            "zero": '"0 mm"', "no-unit": '"50"', "number": "50", "mass": '"50 kg"',
+            "text": '"wide"', "nan": '"nan mm"', "expression": '"(25+25) mm"',
+            "power-tower": '"9**9**9 mm"'}),
+        ("flow.slope", '"25 deg"', {
+            "no-unit": '"25"', "zero": '"0 deg"', "vertical": '"90 deg"', "length": '"25 m"'})]:
+    for label, value in bad.items():
+        section_edit(f"{name.rpartition('.')[2]}-{label}", valid, value, name)
 section_edit("depth-negative", '"10 mm"', '"-10 mm"', "geometry.depth: got '-10 mm'")
-section_edit("slope-no-unit", '"25 deg"', '"25"', "flow.slope")
-section_edit("slope-zero", '"25 deg"', '"0 deg"', "flow.slope")
-section_edit("slope-vertical", '"25 deg"', '"90 deg"', "flow.slope")
-section_edit("slope-length", '"25 deg"', '"25 m"', "flow.slope")
 section_edit("gravity-negative", 'slope = "25 deg"', 'slope = "25 deg"\ngravity = "-9.81 m/s^2"',
              "flow.gravity")
 section_edit("gravity-length", 'slope = "25 deg"', 'slope = "25 deg"\ngravity = "9.81 m"',
@@ -443,17 +441,17 @@ sweep_edit("base-n-s-string", "n_s = 9", 'n_s = "9"', "base.n_s")
 sweep_edit("base-n-s-too-small", "n_s = 9", "n_s = 2", "base.n_s")
 sweep_edit("half-width-negative", '"60 mm"', '"-60 mm"', "base.half_width")
 sweep_edit("velocity-negative", '"0.12 m/s"', '"-0.12 m/s"', "base.surface_velocity")
-sweep_edit("list-empty", "n2 = [-0.1, -0.05]", "n2 = []", "sweep.n2")
-sweep_edit("list-repeated", "n2 = [-0.1, -0.05]", "n2 = [-0.1, -0.1]", "sweep.n2")
-sweep_edit("sweep-scalar", "n2 = [-0.1, -0.05]", "n2 = -0.1", "sweep.n2")
-sweep_edit("sweep-unknown-field", "n2 = [-0.1, -0.05]", "colour = [1, 2]", "sweep.colour")
-sweep_edit("sweep-value-text", "n2 = [-0.1, -0.05]", 'n2 = [-0.1, "x"]', "sweep.n2")
-sweep_edit("range-steps-zero", "n2 = [-0.1, -0.05]", "n2 = {from = -0.2, to = 0, steps = 0}",
-           "sweep.n2.steps")
-sweep_edit("range-steps-text", "n2 = [-0.1, -0.05]", 'n2 = {from = -0.2, to = 0, steps = "3"}',
-           "sweep.n2.steps")
-sweep_edit("range-steps-float", "n2 = [-0.1, -0.05]",
-           "n2 = {from = -0.2, to = 0, steps = 2.5}", "sweep.n2.steps")
+SWEPT = "n2 = [-0.1, -0.05]"  # the [sweep] line of the valid spec
+#: the [sweep] line replaced: {label: (the new line, the field named)}
+for label, (line, name) in {
+        "list-empty": ("n2 = []", "sweep.n2"), "list-repeated": ("n2 = [-0.1, -0.1]", "sweep.n2"),
+        "sweep-scalar": ("n2 = -0.1", "sweep.n2"), "sweep-value-text": ('n2 = [-0.1, "x"]',
+                                                                       "sweep.n2"),
+        "sweep-unknown-field": ("colour = [1, 2]", "sweep.colour"),
+        "range-steps-zero": ("n2 = {from = -0.2, to = 0, steps = 0}", "sweep.n2.steps"),
+        "range-steps-text": ('n2 = {from = -0.2, to = 0, steps = "3"}', "sweep.n2.steps"),
+        "range-steps-float": ("n2 = {from = -0.2, to = 0, steps = 2.5}", "sweep.n2.steps")}.items():
+    sweep_edit(label, SWEPT, line, name)
 sweep_edit("range-steps-enormous", "n2 = [-0.1, -0.05]",
            "n2 = {from = -0.2, to = 0, steps = 100000000}", "sweep.n2.steps", isolate=True)
 sweep_edit("cases-enormous", "n2 = [-0.1, -0.05]",
