@@ -26,19 +26,15 @@ import xarray as xr
 
 from camber.sweeps import CaseStore, parse_spec, run_sweep
 from camber.sweeps.lock import LOCK_NAME
+from tests.sweeps.test_interruption import REPO
+from tests.sweeps.test_interruption import SPEC as INTERRUPTION_SPEC
 
-# one shared Dask cluster per test process; with `pytest -n 2 --dist loadgroup` one in all
+# the shared Dask cluster of tests/sweeps (with `pytest -n 2 --dist loadgroup` one in all)
 pytestmark = [pytest.mark.cli, pytest.mark.xdist_group("sweeps-dask-cluster")]
 
-REPO = Path(__file__).resolve().parents[2]
 CASES = 8
-SPEC = f'''model = "tests.sweeps.toy_model:MODEL"
-description = "orphaned-writer test"
-[base]
-delay = 0.4
-[sweep]
-a = {{from = 1, to = {CASES}, steps = {CASES}}}
-'''
+SPEC = INTERRUPTION_SPEC.replace("interruption test", "orphaned-writer test").replace(
+    "delay = 0.15", "delay = 0.4").replace("to = 16, steps = 16", f"to = {CASES}, steps = {CASES}")
 #: generous: a loaded 2-core machine (waits end as soon as the state is reached)
 WAIT = 180.0
 

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import io
 import os
-from pathlib import Path
 
 import numpy as np
 import xarray as xr
@@ -156,17 +155,11 @@ def read_shear_file(path: str | os.PathLike, field: str = "DEM") -> xr.Dataset:
     not NetCDF4, truncated or corrupt, another format, a variable missing or of the wrong
     dimensions, type or units.
     """
+    from camber.io.text import read_input_bytes
+
     shown = str(path)
-    target = Path(path)
     kind = "camber dem shear file (NetCDF4)"
-    if target.is_dir():
-        raise InputError(field, shown, f"a {kind}, not a directory")
-    try:
-        data = target.read_bytes()
-    except FileNotFoundError:
-        raise InputError(field, shown, f"an existing {kind}") from None
-    except OSError as exc:
-        raise InputError(field, shown, f"a readable {kind} ({exc.strerror or exc})") from None
+    data = read_input_bytes(path, field, kind)
     if not data.startswith(_HDF5_SIGNATURE):
         raise InputError(field, shown, f"a {kind}; this file does not start with the HDF5 "
                          f"signature ({len(data)} bytes)")

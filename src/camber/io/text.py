@@ -15,7 +15,7 @@ from typing import Any
 
 from camber.errors import InputError
 
-__all__ = ["read_text_file", "read_toml_file", "parse_toml", "decode_utf8"]
+__all__ = ["read_input_bytes", "read_text_file", "read_toml_file", "parse_toml", "decode_utf8"]
 
 
 def decode_utf8(data: bytes, field: str, shown: str) -> str:
@@ -29,20 +29,26 @@ def decode_utf8(data: bytes, field: str, shown: str) -> str:
                          f"line {line}, column {column} is not UTF-8)") from None
 
 
-def read_text_file(path: str | os.PathLike, field: str, kind: str = "text file") -> str:
-    """The UTF-8 text of the file ``path`` (``kind`` names what it should be, e.g. "TOML
+def read_input_bytes(path: str | os.PathLike, field: str, kind: str = "file") -> bytes:
+    """The bytes of the input file ``path``: an InputError naming ``field`` and the file if it
+    is missing, a directory or unreadable (``kind`` names what it should be, e.g. "TOML
     file")."""
     shown = str(path)
     target = Path(path)
     if target.is_dir():
         raise InputError(field, shown, f"a {kind}, not a directory")
     try:
-        data = target.read_bytes()
+        return target.read_bytes()
     except FileNotFoundError:
         raise InputError(field, shown, f"an existing {kind}") from None
     except OSError as exc:
         raise InputError(field, shown, f"a readable {kind} ({exc.strerror or exc})") from None
-    return decode_utf8(data, field, shown)
+
+
+def read_text_file(path: str | os.PathLike, field: str, kind: str = "text file") -> str:
+    """The UTF-8 text of the file ``path`` (``kind`` names what it should be, e.g. "TOML
+    file")."""
+    return decode_utf8(read_input_bytes(path, field, kind), field, str(path))
 
 
 def read_toml_file(path: str | os.PathLike, field: str, kind: str = "TOML file"
