@@ -1,7 +1,8 @@
 """Every row of the hostile-input table (tests/hostile/cases.py) is a clear refusal.
 
 For each row: the exit status is the one expected (2: bad input); stderr is exactly one line,
-``camber: error: ...``, containing the field as the user wrote it; stdout is empty; no file is
+``camber: error: ...``, containing the field as the user wrote it and none of a parser's or
+validator's own words (pydantic's "Input should be ..."); stdout is empty; no file is
 created in the case's folder and every file that was there is byte-identical afterwards.
 """
 
@@ -72,6 +73,11 @@ def run_isolated(argv: list[str]) -> tuple[int, str, str]:
 IN_PROCESS_TIMEOUT = 120
 
 
+#: a parser's or validator's own words: camber says what is allowed in its own
+LIBRARY_WORDS = ("Input should", "Value error", "validation error", "Invalid value for",
+                 "is not a valid")
+
+
 def _param(row: Hostile):
     marks = [pytest.mark.xfail(strict=True, reason=row.xfail)] if row.xfail else []
     if not row.isolate:
@@ -97,6 +103,7 @@ def test_refusal(row: Hostile, tmp_path: Path, capsys):
     assert len(lines) == 1, f"{len(lines)} stderr lines: {err!r}"
     assert lines[0].startswith("camber: error: "), lines[0]
     assert row.message in lines[0], f"{row.message!r} not in {lines[0]!r}"
+    assert not any(words in lines[0] for words in LIBRARY_WORDS), lines[0]
     assert out == "", f"stdout not empty: {out!r}"
     after = snapshot(folder)
     assert sorted(set(after) - set(before)) == [], "new files"

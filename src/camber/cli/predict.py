@@ -53,16 +53,21 @@ def _length(text: str | None, field: str) -> float | None:
     return parse_quantity(text, field, "m", "a length with its unit, e.g. 8mm", positive=True)
 
 
-def _locate(error: InputError, z_m: np.ndarray, lines: list[int], where: str) -> InputError:
-    """Translate 'sample k' / 'z = ... m' locations of the library into file lines, and the
-    library's ``n2`` into the option ``--n2``."""
+def _locate(error: InputError, table: dict, where: str) -> InputError:
+    """Translate 'sample k' locations of the library into file lines, with the column and the
+    cell as written in the file (``U [mm/s]``, ``'-20'``, not the SI value), and the library's
+    ``n2`` into the option ``--n2``."""
     if error.field == "n2":
         return InputError("--n2", error.value, error.allowed, error.where)
+    lines = table["lines"]
     if error.where and error.where.startswith("sample "):
         k = int(error.where.split()[1])
         if 0 <= k < len(lines):
-            return InputError(error.field, error.value, error.allowed,
-                              f"{where}, line {lines[k]}")
+            field, value = error.field, error.value
+            if error.field in table["written"]:
+                field, cells = table["written"][error.field]
+                value = cells[k]
+            return InputError(field, value, error.allowed, f"{where}, line {lines[k]}")
     return error
 
 
@@ -124,7 +129,7 @@ def predict_command(
                      profile=shape, centreline_height=centreline, H=table["H"], friction=mu,
                      smoothing=smoothing, grid=Grid(n_s=n_s, n_z=n_z), attrs=attrs)
     except InputError as error:
-        raise _locate(error, table["z"], table["lines"], str(velocity)) from None
+        raise _locate(error, table, str(velocity)) from None
     figure_png = None
     if plot is not None:
         from camber.plotting.thin_layer import png_bytes, secondary_flow_figure

@@ -461,7 +461,7 @@ def read_velocity_csv(path: Path, run: str | None = None) -> dict:
             data = [(n, r) for n, r in data if len(r) > k and r[k].strip() == run]
     elif run is not None:
         raise InputError("--run", run, "a file with a 'run' column")
-    out: dict = {"metadata": metadata, "H": None}
+    out: dict = {"metadata": metadata, "H": None, "written": {}}
     for name, (dimension, si_unit) in _VELOCITY_COLUMNS.items():
         if name not in columns:
             continue
@@ -479,5 +479,6 @@ def read_velocity_csv(path: Path, run: str | None = None) -> dict:
                 raise InputError(field, cell, "a finite number (no NaN or inf)",
                                  f"{where_file}, line {number}")
         out[name] = to_si(values, unit, si_unit, field, where_file)
+        out["written"][name] = (field, [row[k].strip() for _, row in data])
     out["lines"] = [number for number, _ in data]
     return out

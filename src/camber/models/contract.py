@@ -94,6 +94,17 @@ def input_error(exc: ValidationError, where: str | None = None,
     return InputError(field, None if kind == "missing" else err.get("input"), message, where)
 
 
+def _as_written(exc: InputError, data: Mapping[str, Any] | BaseModel,
+                names: Mapping[str, str]) -> Any:
+    """The value of the input the user wrote under the name ``names[exc.field]`` as written
+    (``'-75 g/s'``), if ``data`` holds it as text; else the value of the error (SI)."""
+    if isinstance(data, Mapping):
+        for key, value in data.items():
+            if names.get(key) == names[exc.field] and isinstance(value, str):
+                return value
+    return exc.value
+
+
 @dataclass(frozen=True)
 class Model:
     """One camber model (see the module docstring).
@@ -149,7 +160,7 @@ class Model:
             return self.problem(inputs, **options)
         except InputError as exc:
             if names and exc.field in names:
-                raise InputError(names[exc.field], exc.value, exc.allowed,
+                raise InputError(names[exc.field], _as_written(exc, data, names), exc.allowed,
                                  exc.where or where) from None
             raise
 

@@ -422,7 +422,9 @@ def _first_error(exc: ValidationError, where: str) -> InputError:
     elif kind == "missing":
         allowed = "a value (required key)"
     else:
-        allowed = err["msg"].removeprefix("Value error, ")
+        from camber.models.contract import allowed_text
+
+        allowed = allowed_text(err)
     return InputError(field, err.get("input"), allowed, where)
 
 
