@@ -111,8 +111,10 @@ def test_refusal(row: Hostile, tmp_path: Path, capsys):
 
 
 def test_table_size_and_coverage():
-    """At least 200 rows, and every command has rows."""
-    assert len(CASES) >= 200
+    """At least 400 rows, and every command has rows."""
+    assert len(CASES) >= 400
     assert len({r.id for r in CASES}) == len(CASES)
     commands = {r.command() for r in CASES}
-    assert {"verify", "predict", "fit", "channel", "section", "sweep", "paper"} <= commands
+    assert {"verify", "predict", "fit", "channel", "section", "sweep", "paper", "dem",
+            "calibrate"} <= commands
+    assert {r.argv[1] for r in CASES if r.command() == "dem"} == {"shear", "chute"}
