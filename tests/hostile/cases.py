@@ -268,6 +268,13 @@ for label, value in [("slope-negative", "-22.5 deg"), ("slope-zero", "0 deg"),
                      ("slope-vertical", "90 deg"), ("slope-above-zeta2", "40 deg")]:
     channel(label, {"--slope": value}, message="--slope")
 channel("material-unknown", extra=["--material", "unobtainium"], message="unobtainium")
+_GLASS = (Path(__file__).resolve().parents[2] / "src" / "camber" / "data" / "materials"
+          / "glass-beads.toml").read_text(encoding="utf-8")
+for table in ("friction", "volume_fraction"):  # a TOML list where a law's name belongs
+    text = _GLASS.replace(f"[{table}]\nlaw = ", f"[{table}]\nlaw = [] # ", 1)
+    assert text != _GLASS
+    channel(f"material-{table}-law-list", extra=["--material", "{d}/m.toml"],
+            message=f"{table}.law", files={"m.toml": text})
 channel("nodes-too-few", {"--nodes": "3"}, message="--nodes")
 channel("start-angle-text", extra=["--start-angle", "steep"], message="--start-angle")
 channel("start-angle-length", extra=["--start-angle", "22 mm"], message="--start-angle")

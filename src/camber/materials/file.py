@@ -155,7 +155,7 @@ class _Reader:
         if table is None:
             return None
         form = table.get("law")
-        if form not in LAWS:
+        if not isinstance(form, str) or form not in LAWS:
             raise self.fail(f"{key}.law", form, "one of " + ", ".join(LAWS))
         names = LAWS[form]
         self.keys(table, f"{key}.", {"law", "covariance", *names}, names)
@@ -212,7 +212,7 @@ def material_from_mapping(data: dict, where: str = "<material>") -> Material:
 
     friction = r.table(data, "friction")
     form = friction.get("law")
-    if form not in FRICTION_LAWS:
+    if not isinstance(form, str) or form not in FRICTION_LAWS:
         raise r.fail("friction.law", form, "one of " + ", ".join(FRICTION_LAWS))
     names = FRICTION_LAWS[form]
     r.keys(friction, "friction.", {"law", "covariance", *names}, names)
