@@ -2,29 +2,19 @@
 
 Rows 2 and 5 of the validation table of docs/numerics/section.md §5. Bagnold reference:
 docs/references.md, "μ(I), the Bagnold solution and the side-wall problem" (the standard
-steady-uniform μ(I) solution, [R]; its formulas are computed here, in tests/section/laws.py,
+steady-uniform μ(I) solution, [R]; its formulas are computed here, in tests/laws.py,
 independently of camber.flow_rules).
 """
 
 import numpy as np
 import pytest
 
-from camber.section import (
-    Parabola,
-    Rectangle,
-    SectionProblem,
-    Semicircle,
-    SolverOptions,
-    solve_section,
-)
+from camber.section import Parabola, Rectangle, SectionProblem, Semicircle, solve_section
 from tests.convergence import assert_order
-from tests.section.laws import GRAIN_DENSITY, PACKING, bagnold_profile, mu_i_law
+from tests.laws import bagnold_profile, mu_i_law
+from tests.section.cases import QUIET, RHO, SLOPE
 
 pytestmark = [pytest.mark.analytic, pytest.mark.convergence]
-
-QUIET = SolverOptions(verbose=False)
-SLOPE = np.radians(25)
-RHO = PACKING * GRAIN_DENSITY
 
 
 def test_wide_rectangle_centre_is_bagnold():

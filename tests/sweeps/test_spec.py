@@ -5,6 +5,7 @@ import pytest
 
 from camber.errors import InputError
 from camber.sweeps import parse_spec
+from tests.refusals import refused
 
 pytestmark = pytest.mark.unit
 
@@ -84,16 +85,15 @@ def test_case_identity_depends_on_values_not_on_how_they_are_written():
     ('wibble = 1', "wibble", "top-level keys"),
 ])
 def test_validation_errors_name_the_field(text, field, allowed):
-    with pytest.raises(InputError) as info:
+    with refused(field, allowed):
         spec(text)
-    assert info.value.field == field
-    assert allowed in info.value.allowed
 
 
-def test_unknown_model_and_bad_toml():
-    with pytest.raises(InputError, match="model: got 'nope'"):
-        parse_spec('model = "nope"')
-    with pytest.raises(InputError, match="valid TOML"):
-        parse_spec('model = "thin-layer"\n[sweep\n')
-    with pytest.raises(InputError, match="model: got None"):
-        parse_spec('[base]\n')
+@pytest.mark.parametrize("text, match", [
+    ('model = "nope"', "model: got 'nope'"),
+    ('model = "thin-layer"\n[sweep\n', "valid TOML"),
+    ('[base]\n', "model: got None"),
+], ids=["unknown_model", "bad_toml", "no_model"])
+def test_unknown_model_and_bad_toml(text, match):
+    with pytest.raises(InputError, match=match):
+        parse_spec(text)
