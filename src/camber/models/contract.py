@@ -27,7 +27,7 @@ from pydantic import AfterValidator, BaseModel, ConfigDict, ValidationError
 
 from camber.errors import InputError
 
-__all__ = ["Inputs", "Solution", "Model", "input_error", "integer_at_least"]
+__all__ = ["Inputs", "Solution", "Model", "input_error", "integer_at_least", "allowed_text"]
 
 
 class Inputs(BaseModel):
@@ -57,6 +57,40 @@ class Solution(Protocol):
         ...
 
 
+#: what a pydantic error type allows, in camber's words (the "allowed" of an InputError)
+_ALLOWED = {
+    "float_parsing": "a number", "float_type": "a number", "int_parsing": "an integer",
+    "int_type": "an integer", "int_from_float": "an integer (no fractional part)",
+    "finite_number": "a finite number", "bool_parsing": "true or false",
+    "bool_type": "true or false", "string_type": "a string (in quotes)",
+    "list_type": "a list", "dict_type": "a table", "model_type": "a table",
+    "greater_than": "> {gt}", "greater_than_equal": ">= {ge}", "less_than": "< {lt}",
+    "less_than_equal": "<= {le}", "literal_error": "one of {expected}",
+    "enum": "one of {expected}",
+}
+
+
+def allowed_text(error: Mapping[str, Any]) -> str:
+    """What one pydantic error (an item of ``ValidationError.errors()``) allows, in camber's
+    words: ``"a number"``, ``"> 0"``, ``"one of 'a' or 'b'"``; a validator's own message as it
+    is.
+
+    Examples
+    --------
+    >>> allowed_text({"type": "float_parsing", "msg": "Input should be a valid number"})
+    'a number'
+    >>> allowed_text({"type": "greater_than", "ctx": {"gt": 0.0}, "msg": "..."})
+    '> 0.0'
+    """
+    template = _ALLOWED.get(error.get("type", ""))
+    if template is not None:
+        try:
+            return template.format(**(error.get("ctx") or {}))
+        except (KeyError, IndexError):
+            pass
+    return str(error.get("msg", "")).removeprefix("Value error, ")
+
+
 def input_error(exc: ValidationError, where: str | None = None,
                 names: Mapping[str, str] | None = None,
                 messages: Mapping[str, str] | None = None) -> InputError:
@@ -69,9 +103,19 @@ def input_error(exc: ValidationError, where: str | None = None,
     field = (names or {}).get(path, path or "inputs")
     kind = err["type"]
     default = {"extra_forbidden": "no such field", "missing": "a value (required)"}
-    message = (messages or {}).get(kind) or default.get(kind) or \
-        err["msg"].removeprefix("Value error, ")
+    message = (messages or {}).get(kind) or default.get(kind) or allowed_text(err)
     return InputError(field, None if kind == "missing" else err.get("input"), message, where)
+
+
+def _as_written(exc: InputError, data: Mapping[str, Any] | BaseModel,
+                names: Mapping[str, str]) -> Any:
+    """The value of the input the user wrote under the name ``names[exc.field]`` as written
+    (``'-75 g/s'``), if ``data`` holds it as text; else the value of the error (SI)."""
+    if isinstance(data, Mapping):
+        for key, value in data.items():
+            if names.get(key) == names[exc.field] and isinstance(value, str):
+                return value
+    return exc.value
 
 
 @dataclass(frozen=True)
@@ -129,7 +173,7 @@ class Model:
             return self.problem(inputs, **options)
         except InputError as exc:
             if names and exc.field in names:
-                raise InputError(names[exc.field], exc.value, exc.allowed,
+                raise InputError(names[exc.field], _as_written(exc, data, names), exc.allowed,
                                  exc.where or where) from None
             raise
 
