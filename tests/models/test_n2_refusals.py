@@ -1,6 +1,8 @@
 """N2 the model cannot use is bad input (exit 2, one line naming the field as written) for
 every command that takes N2, before any work and before any file is written."""
 
+import re
+
 import pytest
 
 from camber.cli import main
@@ -38,7 +40,7 @@ nodes = 40
 slope = ["25 deg", "26 deg"]
 """
 
-SECTION_SWEEP = ('model = "section"\n' + SECTION.replace("\n[", "\n[base.")
+SECTION_SWEEP = ('model = "section"\n' + re.sub(r"^\[", "[base.", SECTION, flags=re.MULTILINE)
                  + '[sweep]\n"flow.slope" = ["24 deg", "25 deg"]\n')
 
 CSV = "# source: synthetic (tests)\nz [mm],U [mm/s],H [mm]\n" + "\n".join(
