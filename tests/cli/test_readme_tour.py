@@ -7,7 +7,7 @@ temporary folder. A line that reads a file an earlier line writes (``camber cali
 after ``camber dem shear ... --out dem.nc``) runs after that line, in the same folder.
 
 The lines that cannot be cheap are marked slow: ``camber verify`` (the whole symbolic table,
-~25 s of CPU on a cold cache), ``camber paper`` (the main job) and ``camber dem shear`` /
+about 19 s of CPU on a cold cache), ``camber paper`` (the main job) and ``camber dem shear`` /
 ``camber calibrate`` (LAMMPS runs).
 """
 

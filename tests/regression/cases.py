@@ -48,7 +48,7 @@ def _section(name: str, config: str, what: str, *extra: str) -> Case:
 CASES: tuple[Case, ...] = (
     Case("verify_json", ("verify", "--json", "{out}/verify.json"), ("verify.json",),
          what="symbolic derivation of Eq. 3-22 from Eq. 1 vs the paper (the full table)",
-         slow=True),  # about a minute of CPU: the whole SymPy table
+         slow=True),  # about 20 s of CPU without a cached table: the whole SymPy table
     Case("predict_demo_q104",
          ("predict", "{inputs}/demo_profiles.csv", "--run", "Q104", "--n2", "-0.1",
           "--slope", "32deg", "--out", "{out}/predict.nc", "--n-s", "17", "--n-z", "41"),

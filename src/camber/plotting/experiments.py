@@ -178,6 +178,10 @@ def bootstrap_figure(ds, fits):
         ax.axvline(fit.parameter("lambda").value, color=f"C{j}")
     ax.set_xlabel("lambda (bootstrap over runs)")
     ax.set_ylabel("replicates")
-    ax.legend(fontsize=7)
+    if any(fit.bootstrap is not None for _, fit in fits):
+        ax.legend(fontsize=7)
+    else:  # --bootstrap 0: say so instead of an empty legend
+        ax.text(0.5, 0.5, "no bootstrap replicates (--bootstrap 0)", transform=ax.transAxes,
+                ha="center", va="center")
     _label_provenance(fig, ds, "Bootstrap distribution of lambda")
     return fig
