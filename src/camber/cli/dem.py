@@ -273,11 +273,18 @@ def chute(
         raise InputError("--out", None, "a NetCDF file name (required)")
     if "slope" not in table:
         raise InputError("--slope", None, "a slope angle with its unit, e.g. 24deg (required)")
-    theta = parse_quantity(table.pop("slope"), "--slope", "degree",
-                           "an angle with its unit, e.g. 24deg")
+    written = dict(table)  # the values as the user wrote them, for the messages
+    try:
+        theta = parse_quantity(table.pop("slope"), "slope", "degree",
+                               "an angle with its unit, e.g. 24deg")
+    except InputError as exc:
+        raise named("slope", exc.value, exc.allowed, given, spec) from None
     kwargs = {"slope": theta}
     if "base" in table:
-        kwargs["base_length"], kwargs["base_width"] = _base(table.pop("base"))
+        try:
+            kwargs["base_length"], kwargs["base_width"] = _base(table.pop("base"))
+        except InputError as exc:
+            raise named("base", exc.value, exc.allowed, given, spec) from None
     if "time" in table:
         kwargs["duration"] = table.pop("time")
     kwargs.update(table)
@@ -286,7 +293,7 @@ def chute(
     except InputError as exc:  # name the option or the spec's key, not the parameter
         key = {"base_length": "base", "base_width": "base", "duration": "time"}.get(
             exc.field, exc.field)
-        raise named(key, exc.value, exc.allowed, given, spec) from None
+        raise named(key, written.get(key, exc.value), exc.allowed, given, spec) from None
     check_output_and_figure(out, plot, force)
     load_lammps()  # a clear error (exit 2) before any work if LAMMPS cannot load
     console = Console(stderr=True, soft_wrap=True, highlight=False)

@@ -67,13 +67,14 @@ def contact_checks(params) -> list[tuple]:
     p = params
     return [
         ("seed", p.seed, 1 <= p.seed < 900_000_000, "an integer in [1, 9e8)"),
-        ("friction", p.friction, p.friction >= 0, ">= 0"),
+        ("friction", p.friction, p.friction >= 0, "a finite number >= 0"),
         ("restitution", p.restitution, 0 < p.restitution <= 1, "0 < e <= 1"),
         ("polydispersity", p.polydispersity, 0 <= p.polydispersity < 0.5, "0 <= w < 0.5"),
-        ("stiffness", p.stiffness, p.stiffness >= 100, ">= 100"),
+        ("stiffness", p.stiffness, p.stiffness >= 100, "a finite number >= 100"),
         ("tangential_stiffness_ratio", p.tangential_stiffness_ratio,
          0 < p.tangential_stiffness_ratio <= 1, "0 < k_t/k_n <= 1"),
-        ("steps_per_contact", p.steps_per_contact, p.steps_per_contact >= 10, ">= 10"),
+        ("steps_per_contact", p.steps_per_contact, p.steps_per_contact >= 10,
+         "a finite number >= 10"),
     ]
 
 

@@ -25,7 +25,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 from camber.channel.problem import ChannelProblem, inertial_number_of_slope
 from camber.errors import InputError
 from camber.materials import Material, load_material
-from camber.models.contract import integer_at_least
+from camber.models.contract import input_error, integer_at_least
 from camber.units import parse_quantity
 
 __all__ = ["LaboratoryInput", "LaboratoryProblem", "build_problem", "laboratory_problem"]
@@ -111,9 +111,7 @@ def build_problem(data: dict | LaboratoryInput | None = None, **kwargs) -> Labor
         try:
             inp = LaboratoryInput(**{**(data or {}), **kwargs})
         except ValidationError as exc:
-            err = exc.errors()[0]
-            field = ".".join(str(p) for p in err["loc"]) or "input"
-            raise InputError(field, err.get("input"), err["msg"]) from None
+            raise input_error(exc) from None
     material = load_material(inp.material)
     flux = parse_quantity(inp.flux, "flux", "kg/s", "a mass flux, e.g. 218 g/s")
     slope = parse_quantity(inp.slope, "slope", "radian", "an angle, e.g. 32 deg")

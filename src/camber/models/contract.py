@@ -73,7 +73,7 @@ _ALLOWED = {
 def allowed_text(error: Mapping[str, Any]) -> str:
     """What one pydantic error (an item of ``ValidationError.errors()``) allows, in camber's
     words: ``"a number"``, ``"> 0"``, ``"one of 'a' or 'b'"``; a validator's own message as it
-    is.
+    is, without a leading "must be".
 
     Examples
     --------
@@ -88,7 +88,8 @@ def allowed_text(error: Mapping[str, Any]) -> str:
             return template.format(**(error.get("ctx") or {}))
         except (KeyError, IndexError):
             pass
-    return str(error.get("msg", "")).removeprefix("Value error, ")
+    # a validator's "must be X" reads as what is allowed: X
+    return str(error.get("msg", "")).removeprefix("Value error, ").removeprefix("must be ")
 
 
 def input_error(exc: ValidationError, where: str | None = None,
