@@ -7,7 +7,7 @@ plus the per-case NetCDF write of the store, and (c) through :func:`camber.sweep
 LocalCluster of 1 and of 2 worker processes (one thread each; cluster start-up and the workers'
 first call, which lambdifies the SymPy expressions, are excluded: each worker is warmed up
 first). Reported: cases/s, the speed-up 2 vs 1 worker, and the overhead per case
-(engine with 1 worker − plain loop) / cases. Issue 9's target: speed-up >= 1.7x for the section
+(engine with 1 worker − plain loop) / cases. The target: speed-up >= 1.7x for the section
 sweep (its cases are heavy enough for the overhead to vanish); the thin-layer cases take well
 under a millisecond, so there the overhead dominates and the speed-up shows its cost.
 Run: ``python benchmarks/run.py sweep``.

@@ -246,7 +246,7 @@ def paper_curves():
 def test_width_and_depth_with_flux_at_the_paper_rates(paper_curves):
     """At 22.5° (default material) over 31–218 g/s: W grows with Q; h does NOT grow.
 
-    Issue 6 expected "W and h grow with Q". In this flat-surface Rocha-type model that cannot
+    One might expect "W and h grow with Q". In this flat-surface Rocha-type model that cannot
     hold for h: a channel exists only for h/h* − 1 = O(κ) (h* = h_stop(θ) at β* = β, Γ = 0), so
     h ≈ h*(θ)(1 + O(κ)) whatever Q is, and the flux is taken up by the width. Measured: h/h* − 1
     falls from 1.8e-3 to 7.9e-4 (towards h_min, the wide-plug end) while W goes from 0.70 to
@@ -267,7 +267,7 @@ def test_width_and_depth_with_flux_at_the_paper_rates(paper_curves):
 
 
 def test_depth_versus_flux_follows_the_small_kappa_asymptotics(paper_curves):
-    """Issue 6's "W and h grow with Q", made explicit and checkable: h FALLS toward h* as Q
+    """The expectation "W and h grow with Q", made explicit and checkable: h FALLS toward h* as Q
     grows, at the rate the first integral predicts, while W grows like Q^{1/3}.
 
     Small-κ asymptotics (camber.channel.curves.SmallKappaAsymptotics, docs/channel.md): on the

@@ -1,4 +1,4 @@
-"""Issue 8, "static zones stay static": the secondary flow in the static zones of part 1.
+"""Static zones stay static: the secondary flow in the static zones of part 1.
 
 Reference (exact limit): in a static zone the regularised law has η = μ p/δ_eff with the shear
 rate below the regularisation δ, so any motion there, down-slope creep or secondary flow, is of

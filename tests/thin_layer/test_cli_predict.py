@@ -1,5 +1,5 @@
-"""``camber predict``: the happy path, its outputs, and every bad-input case of the issue
-(one stderr line, exit status 2, no output file)."""
+"""``camber predict``: the happy path, its outputs, and its bad-input cases (one stderr line,
+exit status 2, no output file)."""
 
 import shutil
 import subprocess
