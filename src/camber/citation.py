@@ -7,9 +7,11 @@ docstrings, outputs and documentation are those of this paper.
 
 from __future__ import annotations
 
-__all__ = ["AUTHORS", "YEAR", "TITLE", "JOURNAL", "VOLUME", "PAGES", "DOI", "PAPER"]
+__all__ = ["AUTHORS", "SHORT_AUTHORS", "YEAR", "TITLE", "JOURNAL", "VOLUME", "PAGES", "DOI",
+           "PAPER", "SHORT"]
 
 AUTHORS = "J. N. McElwaine, D. Takagi & H. E. Huppert"
+SHORT_AUTHORS = "McElwaine, Takagi & Huppert"
 YEAR = 2012
 TITLE = "Surface curvature of steady granular flows"
 JOURNAL = "Granular Matter"
@@ -19,3 +21,5 @@ DOI = "10.1007/s10035-012-0339-y"
 
 #: The full citation in one line (as printed in the LaTeX document of ``camber verify --latex``).
 PAPER = f"{AUTHORS} ({YEAR}), {TITLE}, {JOURNAL} {VOLUME}, {PAGES}, doi:{DOI}"
+#: The short form of the file attributes: authors, year, journal, volume and DOI.
+SHORT = f"{SHORT_AUTHORS} ({YEAR}), {JOURNAL} {VOLUME}, doi:{DOI}"

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from camber import __version__
+from camber import __version__, citation
 from camber.experiments.inference import predicted_height_exponents
 from camber.laboratory.report import laboratory_html
 from camber.plotting import experiments as plots
@@ -178,11 +178,10 @@ def render_report(results, figures: dict[str, bytes]) -> str:
              f"{mathjax_script()}</head><body>"]
     parts.append("<h1>Surface curvature of steady granular flows: camber's report</h1>")
     parts.append(f"<p>camber {_e(__version__)}, generated {datetime.now(UTC):%Y-%m-%d %H:%M} "
-                 "UTC by <code>camber paper</code>. Paper: McElwaine, Takagi &amp; Huppert "
-                 "(2012), Surface curvature of steady granular flows, <i>Granular Matter</i> "
-                 "<b>14</b>, 229&ndash;234, "
-                 "<a href='https://doi.org/10.1007/s10035-012-0339-y'>"
-                 "doi:10.1007/s10035-012-0339-y</a>.</p>")
+                 f"UTC by <code>camber paper</code>. Paper: {_e(citation.SHORT_AUTHORS)} "
+                 f"({citation.YEAR}), {_e(citation.TITLE)}, <i>{_e(citation.JOURNAL)}</i> "
+                 f"<b>{citation.VOLUME}</b>, {_e(citation.PAGES)}, "
+                 f"<a href='https://doi.org/{citation.DOI}'>doi:{citation.DOI}</a>.</p>")
     if syn:
         parts.append("<p class='synthetic'>SYNTHETIC DATA: the profile data analysed below are "
                      "synthetic (made by a documented parametric model), not measurements. The "

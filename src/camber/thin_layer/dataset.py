@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import xarray as xr
 
-from camber import __version__
+from camber import __version__, citation
 
 if TYPE_CHECKING:  # pragma: no cover
     from camber.thin_layer.secondary_flow import SecondaryFlowResult
@@ -92,8 +92,7 @@ def secondary_flow_dataset(result: SecondaryFlowResult, attrs: dict[str, Any]) -
         "title": "thin-layer secondary flow and lateral eddies (camber predict)",
         "institution": "camber",
         "source": f"camber {__version__}, camber.thin_layer.SecondaryFlow",
-        "references": "McElwaine, Takagi & Huppert (2012), Granular Matter 14, "
-                      "doi:10.1007/s10035-012-0339-y, Eq. 15-22",
+        "references": f"{citation.SHORT}, Eq. 15-22",
         "history": f"{_dt.datetime.now(_dt.UTC).strftime('%Y-%m-%dT%H:%M:%SZ')} "
                    f"camber {__version__}",
         "conventions_camber": "x down-slope, y bed-normal (up), z cross-slope; s = 1 - y/H",
