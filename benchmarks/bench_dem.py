@@ -65,7 +65,7 @@ def sweep_speedup(particles: int, strain: float = 0.64) -> dict:
     bench_sweep.py: the start-up is reported apart, ``startup``), and their ratio. The runs
     last ∝ 1/I at a fixed strain, so 2 workers can at best divide the shear time by 1.92
     (10 | 5 + 3.3 + 2.5)."""
-    from bench_sweep import _warm
+    from bench_sweep import warm_workers
     from distributed import Client
 
     from camber.sweeps import parse_spec, run_sweep
@@ -77,7 +77,7 @@ def sweep_speedup(particles: int, strain: float = 0.64) -> dict:
     for workers in (1, 2):
         started = time.perf_counter()
         with local_cluster(workers) as cluster, Client(cluster) as client:
-            _warm(client, warm)
+            warm_workers(client, warm)
             startup[workers] = time.perf_counter() - started
             with tempfile.TemporaryDirectory() as folder:
                 started = time.perf_counter()

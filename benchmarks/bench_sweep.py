@@ -42,7 +42,7 @@ def _specs():
     return specs
 
 
-def _warm(client, spec) -> None:
+def warm_workers(client, spec) -> None:
     """Run one case on every worker so that one-off start-up costs are not timed."""
     from camber.sweeps import solve_case
 
@@ -131,7 +131,7 @@ def _bench_model(name: str, spec, repeats: int) -> dict:
     timings, worker_time = {}, {}
     for workers in (1, 2):
         with local_cluster(workers) as cluster, Client(cluster) as client:
-            _warm(client, spec)
+            warm_workers(client, spec)
 
             def engine():
                 out = Path(tempfile.mkdtemp()) / "results"

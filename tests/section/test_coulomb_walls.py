@@ -48,7 +48,7 @@ def test_width_averaged_friction_follows_jfp_relation():
     """⟨σxy/p⟩ = tan θ − μ_w ζ/W through the flowing layer (0.1 h ≤ ζ ≤ 0.95 h; nearer the
     surface both σxy and p → 0 and the ratio of their discretisation errors is O(1)). Largest
     deviation over the layer: 4.9e-3 (20×32), 3.3e-3 (40×64), from the wall regularisation and
-    the wall-bed corner; over ζ ≤ 0.65 h: 2.4e-3 and 1.9e-3 (measured 13 Dec 2026)."""
+    the wall-bed corner; over ζ ≤ 0.65 h: 2.4e-3 and 1.9e-3 (measured)."""
     devs = []
     for n in ((20, 32), (40, 64)):
         sol, h = _solve(0.02, 0.25, n)

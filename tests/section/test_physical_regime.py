@@ -54,13 +54,13 @@ def test_constant_n2_scales_the_limit_by_one_over_one_minus_n2():
         assert flow_regime(problem).limit == pytest.approx(MU_2 * factor, rel=1e-15)
 
 
-def test_slab_factor_is_the_largest_traction_over_directions():
+def testslab_factor_is_the_largest_traction_over_directions():
     """h(N2) = max over n in [0, 1] of n/(1 − N2 n²), against a dense scan of n."""
-    from camber.section.physical_regime import _slab_factor
+    from camber.section.physical_regime import slab_factor
 
     n = np.linspace(0.0, 1.0, 200001)
     for n2 in (0.5, 0.1, 0.0, -0.3, -1.0, -2.5, -10.0):
-        assert float(_slab_factor(n2)) == pytest.approx(np.max(n / (1 - n2 * n**2)), rel=1e-9)
+        assert float(slab_factor(n2)) == pytest.approx(np.max(n / (1 - n2 * n**2)), rel=1e-9)
 
 
 FALLING_N2_MATERIAL = """\

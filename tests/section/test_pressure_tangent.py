@@ -72,3 +72,29 @@ def test_pressure_derivative_of_the_viscometric_functions(name):
     for e, a, b in zip(exact, up, down, strict=True):
         fd = (np.asarray(a) - np.asarray(b)) / (2 * h)
         np.testing.assert_allclose(e, fd, rtol=1e-8, atol=1e-12)
+
+
+class _WithoutPressureDerivative:
+    """A law offering only what the solver requires (no ``viscometric_pressure_derivative``)."""
+
+    def __init__(self, law):
+        self._law = law
+        self.shear_rate_regularisation = law.shear_rate_regularisation
+
+    def viscometric(self, shear_rate, pressure):
+        return self._law.viscometric(shear_rate, pressure)
+
+    def viscometric_derivative(self, shear_rate, pressure):
+        return self._law.viscometric_derivative(shear_rate, pressure)
+
+
+def test_a_law_without_the_pressure_derivative_gets_a_central_difference():
+    """The fallback of camber.section.pressure (relative step 10⁻⁶) agrees with the law's own
+    ∂/∂p to 10⁻⁸ relative (truncation O(10⁻¹²), round-off O(10⁻¹⁶/10⁻⁶))."""
+    law = LAWS["granular_N2_of_I"]
+    rate = np.array([0.3, 4.0, 60.0])
+    p = np.array([120.0, 10.0, 300.0])
+    exact = viscometric_pressure_derivative(law, rate, p)
+    fallback = viscometric_pressure_derivative(_WithoutPressureDerivative(law), rate, p)
+    for e, f in zip(exact, fallback, strict=True):
+        np.testing.assert_allclose(f, e, rtol=1e-8, atol=1e-12)

@@ -101,10 +101,14 @@ def read_spec(path: Path, keys: tuple[str, ...]) -> dict:
     return table
 
 
-def read_settings(spec: Path | None, keys: tuple[str, ...], options: dict) -> dict:
+def read_settings(spec: Path | None, keys: tuple[str, ...], options: dict,
+                  numbers: dict[str, type] | None = None) -> dict:
     """The settings of a ``camber dem`` command: the table of its spec (:func:`read_spec`;
-    empty without one), overridden by every option given on the command line (not None)."""
+    empty without one; its values of ``numbers`` type-checked by :func:`check_numbers`),
+    overridden by every option given on the command line (not None)."""
     table = read_spec(spec, keys) if spec is not None else {}
+    if numbers:
+        check_numbers(table, numbers, str(spec) if spec else None)
     table.update({key: value for key, value in options.items() if value is not None})
     return table
 
@@ -262,13 +266,11 @@ def chute(
     from camber.io.atomic import check_output_and_figure
     from camber.units import parse_quantity
 
-    table = read_spec(spec, CHUTE_KEYS) if spec is not None else {}
-    check_numbers(table, CHUTE_NUMBERS, str(spec) if spec else None)
     given = {"slope": slope, "height": height, "base": base, "time": duration, "seed": seed,
              "friction": friction, "restitution": restitution,
              "polydispersity": polydispersity, "stiffness": stiffness,
              "block_time": block_time, "bin_height": bin_height}
-    table.update({key: value for key, value in given.items() if value is not None})
+    table = read_settings(spec, CHUTE_KEYS, given, CHUTE_NUMBERS)
     if out is None:
         raise InputError("--out", None, "a NetCDF file name (required)")
     if "slope" not in table:

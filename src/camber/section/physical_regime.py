@@ -41,7 +41,8 @@ import numpy as np
 
 from camber.errors import InputError
 
-__all__ = ["FlowRegime", "flow_regime", "friction_range", "rest_solution", "steady_flow_limit"]
+__all__ = ["FlowRegime", "flow_regime", "friction_range", "rest_solution", "steady_flow_limit",
+           "slab_factor"]
 
 
 @dataclass(frozen=True)
@@ -100,7 +101,7 @@ def friction_range(law: Any) -> tuple[float, float] | None:
     return None
 
 
-def _slab_factor(n2: np.ndarray) -> np.ndarray:
+def slab_factor(n2: np.ndarray) -> np.ndarray:
     """h(N2) = max over 0 <= n <= 1 of n/(1 − N2 n²) (module docstring)."""
     n2 = np.asarray(n2, dtype=float)
     above = n2 >= -1.0  # N2 < 1 (the law's domain): 1 − N2 > 0 on this branch
@@ -119,17 +120,17 @@ def steady_flow_limit(law: Any, mu_2: float) -> tuple[float, float]:
         return mu_2, np.inf
     if not (getattr(friction, "depends_on_inertial_number", True)
             or getattr(n2_law, "depends_on_inertial_number", True)):
-        return mu_2 * float(_slab_factor(n2_law.value(None))), np.inf
+        return mu_2 * float(slab_factor(n2_law.value(None))), np.inf
 
     def bound(i):
         i = np.asarray(i, dtype=float)
-        return np.asarray(friction.value(i), dtype=float) * _slab_factor(n2_law.value(i))
+        return np.asarray(friction.value(i), dtype=float) * slab_factor(n2_law.value(i))
 
     grid = np.concatenate([[0.0], np.logspace(-8, 12, 2001)])
     values = bound(grid)
     k = int(np.argmax(values))
     if k == grid.size - 1:
-        return float(max(values[k], mu_2 * float(_slab_factor(n2_law.value(grid[k]))))), np.inf
+        return float(max(values[k], mu_2 * float(slab_factor(n2_law.value(grid[k]))))), np.inf
     lo, hi = np.log(grid[max(k - 1, 1)]), np.log(grid[k + 1])
     best = minimize_scalar(lambda x: -float(bound(np.exp(x))), bounds=(lo, hi),
                            method="bounded", options={"xatol": 1e-10})

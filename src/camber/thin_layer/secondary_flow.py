@@ -38,7 +38,6 @@ import numpy as np
 from scipy import integrate, optimize
 
 from camber import __version__
-from camber.citation import PAPER  # noqa: F401  (the citation, also importable from here)
 from camber.errors import InputError
 from camber.rheology.coefficients import check_second_normal_stress_difference
 from camber.symbolic import lambdified
