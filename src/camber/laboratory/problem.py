@@ -49,14 +49,14 @@ class LaboratoryInput(BaseModel):
     @classmethod
     def _margin(cls, v):
         if not (np.isfinite(v) and 0 <= v <= 5):
-            raise ValueError("must be a number in [0, 5]")
+            raise ValueError("a number in [0, 5]")
         return v
 
     @field_validator("n2")
     @classmethod
     def _n2(cls, v):
         if v != "material" and not (np.isfinite(v) and v <= 0):
-            raise ValueError("must be 'material' or a number <= 0 (N2 > 0 makes H unbounded "
+            raise ValueError("'material' or a number <= 0 (N2 > 0 makes H unbounded "
                              "where the flow stops)")
         return v
 

@@ -38,12 +38,12 @@ class Inputs(BaseModel):
 
 def integer_at_least(minimum: int) -> AfterValidator:
     """The pydantic check of a whole-number field with a lower bound, for ``Annotated[int,
-    integer_at_least(n)]``: a value below ``minimum`` is refused with "must be an integer >= n"
+    integer_at_least(n)]``: a value below ``minimum`` is refused with "an integer >= n"
     (which :func:`input_error` turns into the InputError naming the field)."""
 
     def check(value: int) -> int:
         if value < minimum:
-            raise ValueError(f"must be an integer >= {minimum}")
+            raise ValueError(f"an integer >= {minimum}")
         return value
 
     return AfterValidator(check)
@@ -73,7 +73,7 @@ _ALLOWED = {
 def allowed_text(error: Mapping[str, Any]) -> str:
     """What one pydantic error (an item of ``ValidationError.errors()``) allows, in camber's
     words: ``"a number"``, ``"> 0"``, ``"one of 'a' or 'b'"``; a validator's own message as it
-    is, without a leading "must be".
+    is (validators state what they allow, e.g. "an integer >= 4").
 
     Examples
     --------
@@ -88,8 +88,7 @@ def allowed_text(error: Mapping[str, Any]) -> str:
             return template.format(**(error.get("ctx") or {}))
         except (KeyError, IndexError):
             pass
-    # a validator's "must be X" reads as what is allowed: X
-    return str(error.get("msg", "")).removeprefix("Value error, ").removeprefix("must be ")
+    return str(error.get("msg", "")).removeprefix("Value error, ")
 
 
 def input_error(exc: ValidationError, where: str | None = None,
