@@ -24,7 +24,8 @@ CHANNEL_VARIABLES = ("width", "depth", "flat_width", "flat_depth", "mass_flux", 
 
 def test_the_laboratory_command_writes_the_erodible_channel(tmp_path, monkeypatch, capsys):
     """The exact command: exit 0, the channel's variables plus the static layer, the flux of
-    the solution ρ_s φ ∫ H ū dz equal to 218 g/s to 1e-6, H_s = h_stop(32°) = 4.5 mm."""
+    the solution ρ_s φ ∫ H ū dz equal to 218 g/s to 1e-6, H_s = h_stop(32°) = 4.5 mm, and the
+    outcome against the laboratory's windows."""
     monkeypatch.chdir(tmp_path)
     argv = "channel --flux 218g/s --slope 32deg --material sand --out c.nc --plot c.png"
     assert main(argv.split()) == 0
@@ -42,6 +43,13 @@ def test_the_laboratory_command_writes_the_erodible_channel(tmp_path, monkeypatc
         sand = load_material("sand")
         i_theta = inertial_number_of_slope(sand, np.radians(32.0))
         assert float(ds["second_normal_stress_difference"]) == -0.125 - 0.23 * i_theta
+        # the laboratory's windows (docs/laboratory_channel.md §4): three are met, W is not
+        # (733 mm at the command's 200 nodes against 150-400 mm; the mesh error is ~4e-5)
+        width, u_max = float(ds["width"]), float(ds["surface_velocity"].max())
+        assert width == pytest.approx(0.73286, rel=1e-4) and not 0.15 <= width <= 0.40
+        assert 0.05 <= u_max <= 0.30
+        assert abs(float(ds["margin_height"]) - facts.ERODIBLE_LAYER) <= 0.7e-3
+        assert float(ds["surface_height"].max()) - float(ds["margin_height"]) >= 0.5e-3
     assert (tmp_path / "c.png").stat().st_size > 1000
 
 
